@@ -13,7 +13,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(squall_program_headers INTERFACE -Wno-restrict)
 endif()
 
+# The command layer (cli.hpp and every run path) compiled once, here: the program and the
+# tests that drive the command line link it (run_squall.hpp) instead of instantiating the
+# solvers for double and complex in each of their translation units.
+add_library(squall_commands STATIC run_squall.cpp)
+target_link_libraries(squall_commands PUBLIC squall_program_headers squall_threads PRIVATE squall_flags)
+
 add_executable(squall_program main.cpp)
 set_target_properties(squall_program PROPERTIES OUTPUT_NAME squall)
-target_link_libraries(squall_program PRIVATE squall_program_headers squall::squall squall_flags squall_threads squall_mpi
-                      tomlplusplus::tomlplusplus)
+target_link_libraries(squall_program PRIVATE squall_commands squall_flags squall_mpi)

@@ -1,5 +1,5 @@
 /// \file
-/// \brief The squall program: see cli.hpp and design.md. Built with MPI (SQUALL_MPI),
+/// \brief The squall program: see cli.hpp (compiled once into squall_commands, run_squall.hpp) and design.md. Built with MPI (SQUALL_MPI),
 /// `mpirun -np N squall run case.toml` shares a steady run's blocks over N ranks
 /// (mpi_main.hpp); a run without mpirun is serial either way.
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "run_squall.hpp"
 #ifdef SQUALL_HAVE_MPI
 #include "mpi_main.hpp"
 #endif
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const int status = squall::program::run_cli_ranks(argc, argv, std::cout, std::cerr);
 #else
   const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
-  const int status = squall::program::run_cli(args, std::cout, std::cerr);
+  const int status = squall::program::run_squall(args, std::cout, std::cerr);
 #endif
   std::cout.flush();
   return status;

@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "errors.hpp"
 #include "ranks.hpp"
+#include "run_squall.hpp"
 #include "squall/mpi/mpi_comm.hpp"
 
 namespace squall::program {
@@ -23,7 +24,7 @@ inline int run_cli_ranks(int argc, char** argv, std::ostream& out, std::ostream&
   mpi_session mpi(&argc, &argv);
   auto comm = std::make_shared<mpi_block_comm>(MPI_COMM_WORLD);
   const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
-  if (comm->size() == 1) return run_cli(args, out, err);
+  if (comm->size() == 1) return run_squall(args, out, err);
   auto& r = ranks();
   r.rank = comm->rank();
   r.size = comm->size();
@@ -34,7 +35,7 @@ inline int run_cli_ranks(int argc, char** argv, std::ostream& out, std::ostream&
     return all;
   };
   std::ostringstream quiet_out, kept_err;
-  const int status = run_cli(args, r.root() ? out : quiet_out, r.root() ? err : kept_err);
+  const int status = run_squall(args, r.root() ? out : quiet_out, r.root() ? err : kept_err);
   if (r.in_run) {  // failed between enter and leave: the others wait in a collective
     if (!r.root()) std::cerr << kept_err.str();
     err.flush();

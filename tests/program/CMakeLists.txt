@@ -9,13 +9,13 @@ foreach(t test_case_config test_case_checks test_json_writer test_csv_writer tes
           test_wall_output test_case_gust test_gust_direction test_cla_mach test_cla_unsteady test_grid_split
           test_modal_run test_snapshots_sweep test_plate_run)
   squall_test(${t} ${t}.cpp LABELS unit program)
-  target_link_libraries(${t} PRIVATE squall_program_headers tomlplusplus::tomlplusplus)
+  target_link_libraries(${t} PRIVATE squall_commands tomlplusplus::tomlplusplus)
 endforeach()
 
 if(SQUALL_CGNS)  # runs on CGNS grids (examples/squall/cgns_case.hpp)
   squall_test(test_cgns_case test_cgns_case.cpp LABELS unit program)
   find_program(SQUALL_CGNSCHECK_EXE cgnscheck)  # Debian cgns-convert
-  target_link_libraries(test_cgns_case PRIVATE squall_program_headers tomlplusplus::tomlplusplus squall_cgns)
+  target_link_libraries(test_cgns_case PRIVATE squall_commands tomlplusplus::tomlplusplus squall_cgns)
   target_compile_definitions(test_cgns_case PRIVATE SQUALL_CGNSCHECK="${SQUALL_CGNSCHECK_EXE}")
 endif()
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "run_squall.hpp"
 
 namespace squall::program::test {
 
@@ -15,10 +15,10 @@ struct cli_result {
   std::string out, err;
 };
 
-/// \brief run_cli(args) with its two streams captured.
+/// \brief run_squall(args) with its two streams captured.
 inline cli_result cli(std::vector<std::string> args) {
   std::ostringstream out, err;
-  const int s = run_cli(args, out, err);
+  const int s = run_squall(args, out, err);
   return {s, out.str(), err.str()};
 }
 

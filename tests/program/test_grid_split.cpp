@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "grid_split.hpp"
+#include "squall/core/parallel.hpp"
+#include "squall/mesh/generators.hpp"
 #include "cli_runner.hpp"
 #include "program_test_utils.hpp"
 
