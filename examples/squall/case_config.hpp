@@ -134,6 +134,7 @@ struct flow_config {
 /// \brief [numerics].
 struct numerics_config {
   flux_kind flux = flux_kind::modified_hllew;
+  bool low_mach_fix = false;  ///< Rieper's low-Mach fix of the upwind dissipation (roe.hpp)
   int order = 3;  ///< 1, 2 or 3 (MUSCL kappa = 1/3)
   limiter_kind limiter = limiter_kind::van_albada;
   double cfl = 10.0;

@@ -298,6 +298,14 @@ class case_reader {
     }
   }
 
+  void read_bool(const table_ctx& c, std::string_view key, bool& out) const {
+    const toml::node* n = find(c, key);
+    if (!n) return;
+    const auto* b = n->as_boolean();
+    if (!b) bad_value(c, key, *n, "true or false", true);
+    out = b->get();
+  }
+
   /// \brief A file path, resolved against the case folder.
   void read_path(const table_ctx& c, std::string_view key, std::filesystem::path& out) const {
     const std::string expected = "a file name (relative to the case file's folder)";
@@ -424,9 +432,10 @@ class case_reader {
   }
 
   void read_numerics(const table_ctx& c) {
-    check_keys(c, {"flux", "order", "limiter", "cfl", "iterations", "residual_drop"});
+    check_keys(c, {"flux", "low_mach_fix", "order", "limiter", "cfl", "iterations", "residual_drop"});
     auto& n = m_cfg.numerics;
     read_enum(c, "flux", n.flux, flux_kind_names);
+    read_bool(c, "low_mach_fix", n.low_mach_fix);
     read_int(c, "order", n.order, [](int v) { return v >= 1 && v <= 3; }, "1, 2 or 3");
     read_enum(c, "limiter", n.limiter, limiter_kind_names);
     read_real(c, "cfl", n.cfl, positive, "a CFL number > 0");

@@ -74,6 +74,7 @@ inline void print_case_summary(const case_config& cfg, std::ostream& os) {
   os << "  # V_inf = " << num(freestream_speed_mps(cfg)) << " m/s at the ISA altitude\n";
   head("numerics");
   line("flux", str(name_of(flux_kind_names, cfg.numerics.flux)));
+  line("low_mach_fix", cfg.numerics.low_mach_fix ? "true" : "false");
   line("order", std::to_string(cfg.numerics.order));
   line("limiter", str(name_of(limiter_kind_names, cfg.numerics.limiter)));
   line("cfl", num(cfg.numerics.cfl));

@@ -82,6 +82,7 @@ std::string case_key(const case_config& cfg, const std::vector<block<Dim>>& bloc
   k << "flow.reynolds = " << exact(cfg.flow.reynolds) << "\n";
   k << "flow.altitude_m = " << exact(cfg.flow.altitude_m) << "\n";
   k << "numerics.flux = " << name_of(flux_kind_names, cfg.numerics.flux) << "\n";
+  if (cfg.numerics.low_mach_fix) k << "numerics.low_mach_fix = true\n";  // absent when off: older checkpoints match
   k << "numerics.order = " << cfg.numerics.order << "\n";
   k << "numerics.limiter = " << name_of(limiter_kind_names, cfg.numerics.limiter) << "\n";
   k << "numerics.cfl = " << exact(cfg.numerics.cfl) << "\n";

@@ -43,6 +43,7 @@ namespace squall::program {
 inline discretisation case_discretisation(const case_config& cfg) {
   discretisation d;
   d.flux = cfg.numerics.flux;
+  d.low_mach_fix = cfg.numerics.low_mach_fix;
   d.order = cfg.numerics.order;
   d.limiter = cfg.numerics.limiter;
   return d;

@@ -68,6 +68,7 @@ TEST_CASE("case_config: every default of design.md") {
   CHECK_FALSE(c.flow.reynolds.has_value());
   CHECK(c.flow.altitude_m == 8000.0);
   CHECK(c.numerics.flux == flux_kind::modified_hllew);
+  CHECK(!c.numerics.low_mach_fix);
   CHECK(c.numerics.order == 3);
   CHECK(c.numerics.limiter == limiter_kind::van_albada);
   CHECK(c.numerics.cfl == 10.0);
@@ -130,6 +131,7 @@ altitude_m = 11000
 
 [numerics]
 flux = "hllew"
+low_mach_fix = true
 order = 2
 limiter = "minmod"
 cfl = 4.5
@@ -188,6 +190,7 @@ analysis = "unsteady"
   CHECK(c.flow.reynolds == 1e6);
   CHECK(c.flow.altitude_m == 11000.0);
   CHECK(c.numerics.flux == flux_kind::hllew);
+  CHECK(c.numerics.low_mach_fix);
   CHECK(c.numerics.order == 2);
   CHECK(c.numerics.limiter == limiter_kind::minmod);
   CHECK(c.numerics.cfl == 4.5);
@@ -211,7 +214,7 @@ analysis = "unsteady"
   CHECK(c.run.analysis == analysis_kind::unsteady);
   CHECK(c.warnings.empty());
   CHECK(c.key_lines.at("flow.mach") == 23);
-  CHECK(c.key_lines.at("dynamics.damping") == 56);
+  CHECK(c.key_lines.at("dynamics.damping") == 57);
   CHECK(c.text == text);
 }
 
@@ -332,6 +335,8 @@ TEST_CASE("case_config: rejections name file, line, key and what was expected") 
       {"altitude", g + "[flow]\naltitude_m = 40000\n", "case.toml:4: [flow] altitude_m = 40000: expected an altitude*"},
       {"flux", g + "[numerics]\nflux = \"rooe\"\n",
        "case.toml:4: [numerics] flux = \"rooe\": expected \"roe\", \"hllew\" or \"modified-hllew\""},
+      {"low_mach_fix", g + "[numerics]\nlow_mach_fix = 1\n",
+       "case.toml:4: [numerics] low_mach_fix = 1: expected true or false*"},
       {"limiter", g + "[numerics]\nlimiter = \"superbee\"\n",
        "case.toml:4: [numerics] limiter = \"superbee\": expected \"none\", \"minmod\" or \"van-albada\""},
       {"cfl", g + "[numerics]\ncfl = 0\n", "case.toml:4: [numerics] cfl = 0: expected a CFL number > 0"},
@@ -387,8 +392,8 @@ TEST_CASE("case_config: rejections name file, line, key and what was expected") 
        "case.toml:4: [reference] moment_center = [1, \"a\"]: expected [x, y, z]*"},
       {"unknown table", g + "[flows]\nmach = 2\n", "case.toml:3: unknown table [flows] (did you mean flow?)*"},
       {"unknown key", g + "[numerics]\nfluxx = \"roe\"\n",
-       "case.toml:4: [numerics] unknown key fluxx (did you mean flux?); expected flux, order, limiter, cfl, "
-       "iterations or residual_drop"},
+       "case.toml:4: [numerics] unknown key fluxx (did you mean flux?); expected flux, low_mach_fix, order, limiter, "
+       "cfl, iterations or residual_drop"},
       {"key outside tables", "mach = 2\n" + g, "case.toml:1: unknown key mach outside any table*"},
       {"grid not a table", "grid = 3\n", "case.toml:1: grid = 3: expected a table [grid]"},
       {"grid file missing", "[grid]\nmeters_per_unit = 1\n", "case.toml:1: [grid] file is missing*"},

@@ -105,8 +105,10 @@ std::unique_ptr<euler_solver<2>> run(double alpha_deg, const euler_solver<2>* st
   st.cfl = 1e3;
   st.cfl_start = 2.0;
   st.cfl_ramp_iterations = 300;
+  discretisation disc;
+  disc.low_mach_fix = true;  // Rieper's fix of the acoustic dissipation at M 0.15 (roe.hpp)
   auto s = std::make_unique<euler_solver<2>>(g.blocks, g.patches, freestream<double, 2>{0.15, alpha_deg * M_PI / 180.0},
-                                             discretisation{}, st);
+                                             disc, st);
   viscous_settings vs;
   vs.model = viscous_model::turbulent;
   vs.reynolds = 6e6;

@@ -79,11 +79,14 @@ state<T, Dim> hlle_flux(const ideal_gas& gas, const state<T, Dim>& wl, const sta
 
 /// \brief HLLEW flux (Obayashi & Wada 1994): HLLE with the contact/shear antidiffusion of
 /// Eq. (E2)-(E5); same arguments as roe_flux. entropy_fix is accepted for a uniform
-/// signature and unused: the Einfeldt speeds already exclude expansion shocks.
+/// signature and unused: the Einfeldt speeds already exclude expansion shocks. low_mach
+/// scales the acoustic wave strengths as in roe_flux (Rieper's z, detail::decompose); on a
+/// subsonic face where HLLEW = Roe it is then Rieper's low-Mach Roe.
 template <int Dim, class T>
 state<T, Dim> hllew_flux(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr,
-                         const vec<T, Dim>& S, const T& s_dot, double /*entropy_fix*/ = 0.1) {
-  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot);
+                         const vec<T, Dim>& S, const T& s_dot, double /*entropy_fix*/ = 0.1,
+                         bool low_mach = false) {
+  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
   T a_0, a_m, a_p;
   detail::hllew_coefficients<Dim>(fw, true, a_0, a_m, a_p);
   return detail::assemble<Dim>(fw, a_0, a_m, a_p);

@@ -51,13 +51,15 @@ T modified_hllew_weight(const ideal_gas& gas, const state<T, Dim>& wl, const sta
 
 /// \brief Modified HLLEW flux, Eq. (M1): Roe (with Harten's fix entropy_fix) for
 /// isentropic faces, HLLEW for relative entropy jumps >= entropy_threshold, a C^1 blend in
-/// between; same arguments as roe_flux; returns flux times area.
+/// between; same arguments as roe_flux (low_mach: Rieper's fix on the shared acoustic
+/// wave strengths, detail::decompose); returns flux times area.
 template <int Dim, class T>
 state<T, Dim> modified_hllew_flux(const ideal_gas& gas, const state<T, Dim>& wl,
                                   const state<T, Dim>& wr, const vec<T, Dim>& S, const T& s_dot,
                                   double entropy_fix = 0.1,
-                                  double entropy_threshold = default_entropy_threshold) {
-  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot);
+                                  double entropy_threshold = default_entropy_threshold,
+                                  bool low_mach = false) {
+  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
   T r_0, r_m, r_p, h_0, h_m, h_p;
   detail::roe_coefficients<Dim>(fw, entropy_fix, r_0, r_m, r_p);
   detail::hllew_coefficients<Dim>(fw, true, h_0, h_m, h_p);

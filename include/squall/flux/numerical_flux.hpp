@@ -42,20 +42,22 @@ inline constexpr std::string_view to_string(flux_type f) {
 /// \brief Numerical flux of kind f through a face of area vector S moving with s_dot =
 /// grid velocity . S, from primitive face states; returns flux times area. entropy_fix is
 /// Harten's parameter of the Roe part (roe.hpp); the switch is on the flux kind, never
-/// on a value, so it is uniform over the lanes of a batch.
+/// on a value, so it is uniform over the lanes of a batch. low_mach: Rieper's low-Mach
+/// fix of the acoustic dissipation ([numerics] low_mach_fix, roe.hpp's decompose).
 template <int Dim, class T>
 state<T, Dim> numerical_flux(flux_type f, const ideal_gas& gas, const state<T, Dim>& wl,
                              const state<T, Dim>& wr, const vec<T, Dim>& S, const T& s_dot,
-                             double entropy_fix = 0.1) {
+                             double entropy_fix = 0.1, bool low_mach = false) {
   switch (f) {
     case flux_type::roe:
-      return roe_flux<Dim>(gas, wl, wr, S, s_dot, entropy_fix);
+      return roe_flux<Dim>(gas, wl, wr, S, s_dot, entropy_fix, low_mach);
     case flux_type::hllew:
-      return hllew_flux<Dim>(gas, wl, wr, S, s_dot);
+      return hllew_flux<Dim>(gas, wl, wr, S, s_dot, entropy_fix, low_mach);
     case flux_type::modified_hllew:
       break;
   }
-  return modified_hllew_flux<Dim>(gas, wl, wr, S, s_dot, entropy_fix);
+  return modified_hllew_flux<Dim>(gas, wl, wr, S, s_dot, entropy_fix, default_entropy_threshold,
+                                  low_mach);
 }
 
 }  // namespace squall

@@ -43,6 +43,23 @@ struct face_waves {
   T c_area;                 ///< Roe-averaged c |S|
 };
 
+/// \brief Rieper's z = min(1, max(M_l, M_r)) of the face (w_l, w_r) primitive; M^2 =
+/// rho |v|^2 / (gamma p). Computed as sqrt(max(M_l^2, M_r^2)) with M^2 floored at 1e-12,
+/// so the derivative stays finite (complex step) at a stagnation point.
+template <int Dim, class T>
+T low_mach_scale(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr) {
+  constexpr int p = Dim + 1;
+  T q2_l = wl[1] * wl[1];
+  T q2_r = wr[1] * wr[1];
+  for (int d = 1; d < Dim; ++d) {
+    q2_l += wl[1 + d] * wl[1 + d];
+    q2_r += wr[1 + d] * wr[1 + d];
+  }
+  const T inv_gamma(1.0 / gas.gamma);
+  const T m2 = squall::max(wl[0] * q2_l / wl[p], wr[0] * q2_r / wr[p]) * inv_gamma;
+  return squall::min(T(1.0), squall::sqrt(squall::max(m2, T(1e-12))));
+}
+
 /// \brief Roe averages and wave strengths of the face problem (w_l, w_r) through (S, s_dot).
 ///
 /// Roe averages (R = sqrt(rho_r / rho_l)): rho~ = sqrt(rho_l rho_r), v~ and H~ the
@@ -52,9 +69,23 @@ struct face_waves {
 ///   wave_0  = (Drho - Dp/c~^2) (1, v~, |v~|^2/2) + rho~ (0, Dv - n Dvn, v~.Dv - vn~ Dvn)
 ///   wave_-+ = (Dp -+ rho~ c~ Dvn) / (2 c~^2) (1, v~ -+ c~ n, H~ -+ c~ vn~).
 /// A degenerate face (S = 0) gives n = 0 and zero waves instead of NaN.
+///
+/// low_mach = true is Rieper's low-Mach fix (J. Comput. Phys. 230, 2011, Eq. 21-22): the
+/// normal-velocity jump in the acoustic wave strengths is scaled by
+///   z = min(1, M_loc),  M_loc = max(|v_l| / c_l, |v_r| / c_r),
+///   wave_-+ = (Dp -+ rho~ c~ z Dvn) / (2 c~^2) (...).
+/// Why: Roe's acoustic dissipation carries rho~ c~ |Dvn| / 2 into the momentum equation,
+/// O(1/M) larger than the physical pressure differences of O(M^2) of a low-Mach flow, so the
+/// discrete pressure has O(M) fluctuations instead of O(M^2) (Guillard & Viozat 1999) and
+/// the scheme loses accuracy (spurious entropy, pressure drag) as M -> 0. Scaling Dvn by
+/// M restores the O(M^2) pressure field; z = 1 at M_loc >= 1 gives plain Roe, and the
+/// mean flux 1/2 (F_l + F_r) is untouched, so consistency and conservation hold. The
+/// tangential (shear) jump and the entropy wave are unchanged. M_loc is from the flow
+/// velocity, not relative to a moving face (the face's own velocity is not an argument
+/// here); the gust runs of the paper are at M >= 0.9, where z = 1 either way.
 template <int Dim, class T>
 face_waves<Dim, T> decompose(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr,
-                             const vec<T, Dim>& S, const T& s_dot) {
+                             const vec<T, Dim>& S, const T& s_dot, bool low_mach = false) {
   constexpr int p = Dim + 1;
   face_waves<Dim, T> fw;
 
@@ -102,9 +133,10 @@ face_waves<Dim, T> decompose(const ideal_gas& gas, const state<T, Dim>& wl, cons
   }
   fw.wave_0[p] = alpha_0 * T(0.5) * q2 + rho * v_dvt;
 
-  // Acoustic waves.
-  const T alpha_m = T(0.5) * (dp - rho * c * dvn) * inv_c2;
-  const T alpha_p = T(0.5) * (dp + rho * c * dvn) * inv_c2;
+  // Acoustic waves (Rieper's z on Dvn with low_mach).
+  const T dvn_ac = low_mach ? low_mach_scale<Dim>(gas, wl, wr) * dvn : dvn;
+  const T alpha_m = T(0.5) * (dp - rho * c * dvn_ac) * inv_c2;
+  const T alpha_p = T(0.5) * (dp + rho * c * dvn_ac) * inv_c2;
   fw.wave_m[0] = alpha_m;
   fw.wave_p[0] = alpha_p;
   for (int d = 0; d < Dim; ++d) {
@@ -173,11 +205,13 @@ void roe_coefficients(const face_waves<Dim, T>& fw, double entropy_fix, T& a_0, 
 /// F = 1/2 (F_l + F_r) - 1/2 sum_k |lambda_k|* alpha_k r_k (Roe 1981), lambda_k the
 /// Roe-averaged eigenvalues theta~, theta~ -+ c~|S|; |.|* is Harten's fix (1983) on the
 /// acoustic waves, eps = entropy_fix * (c~|S| + |theta~|) (a fraction of the spectral
-/// radius). entropy_fix = 0 gives the plain Roe flux.
+/// radius). entropy_fix = 0 gives the plain Roe flux. low_mach = true applies Rieper's
+/// low-Mach fix (detail::decompose).
 template <int Dim, class T>
 state<T, Dim> roe_flux(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr,
-                       const vec<T, Dim>& S, const T& s_dot, double entropy_fix = 0.1) {
-  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot);
+                       const vec<T, Dim>& S, const T& s_dot, double entropy_fix = 0.1,
+                       bool low_mach = false) {
+  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
   T a_0, a_m, a_p;
   detail::roe_coefficients<Dim>(fw, entropy_fix, a_0, a_m, a_p);
   return detail::assemble<Dim>(fw, a_0, a_m, a_p);

@@ -29,6 +29,9 @@ struct discretisation {
   /// 1e-12 (limiting to round-off) stalls in a limit cycle after 1.3 orders; 1e-4 reaches
   /// 6.6 orders in 500 iterations, 1e-3 reaches 13 orders, with the same shock.
   double limiter_eps = 1e-3;
+  /// Rieper's low-Mach fix of the upwind flux (roe.hpp's decompose): the acoustic
+  /// dissipation of the normal-velocity jump scaled by min(1, local Mach)
+  bool low_mach_fix = false;
 
   double kappa() const { return order == 3 ? 1.0 / 3.0 : -1.0; }
 };
@@ -58,7 +61,8 @@ state<Real, Dim> face_flux(const ideal_gas& gas, const block<Dim, Real>& B,
                            const discretisation& disc, const Real& s_dot = Real(0.0)) {
   state<Real, Dim> wl, wr;
   face_states<Dim>(w, p, B.stride(d), disc, wl, wr);
-  return numerical_flux<Dim>(disc.flux, gas, wl, wr, B.face_vector(d, p), s_dot, disc.entropy_fix);
+  return numerical_flux<Dim>(disc.flux, gas, wl, wr, B.face_vector(d, p), s_dot, disc.entropy_fix,
+                             disc.low_mach_fix);
 }
 
 /// \brief Loop over every face d - 1/2 along direction d: f(i, j, k, padded index).
@@ -96,7 +100,7 @@ void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
   vec<T, Dim> S;
   for (int c = 0; c < Dim; ++c) S[c] = simd_load<T>(B.face_component(d, c).data() + p);
   const T sd = sdot ? simd_load<T>(sdot + p) : T(0.0);
-  f = numerical_flux<Dim>(disc.flux, gas, wl, wr, S, sd, disc.entropy_fix);
+  f = numerical_flux<Dim>(disc.flux, gas, wl, wr, S, sd, disc.entropy_fix, disc.low_mach_fix);
   lam = gas.max_wave_speed_w<Dim>(T(0.5) * (wm1 + w0), S, sd);
 }
 
