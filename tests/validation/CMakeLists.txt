@@ -8,3 +8,5 @@ endforeach()
 
 squall_test(test_validation_smoke test_validation_smoke.cpp)
 target_compile_definitions(test_validation_smoke PRIVATE SQUALL_REFERENCE_DIR="${SQUALL_REFERENCE_DIR}")
+
+squall_test(test_low_mach_euler test_low_mach_euler.cpp)
