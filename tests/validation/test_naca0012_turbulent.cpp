@@ -16,18 +16,37 @@
 // growth is the slow part of the transient: about 18 000 LU-SGS iterations from the
 // free stream until CD moves by less than 0.1 % per 1000).
 //
-// Measured (15 Dec, load average 7-8 on 2 cores: 853 + 344 + 434 s = 27 min):
-//   alpha  0   : CL -0.00001              CD 0.00906 (Ladson 0.00808, +12.1 %), friction 0.00672
-//   alpha  4.06: CL 0.4548 (0.4348, +4.6 %) CD 0.00993 (0.00838, +18.5 %), friction 0.00660
-//   alpha 10.13: CL 1.1089 (1.0760, +3.1 %) CD 0.01572 (0.01180, +33 %),   friction 0.00600
-//   lift slope 0..10 deg 0.1095 / deg against Ladson's 0.1079 (+1.5 %).
-// Alpha 4.06 and 10.13 stopped at the 10 000-iteration cap with CL still rising by 0.2 %
-// and 0.1 % per 1000 iterations and CD falling by 0.1 % and 0.4 %. Lift and its slope meet
-// the targets; CD misses at 4 and 10 deg, and the excess is pressure drag (CD minus
-// friction: 0.0023, 0.0033, 0.0097), which grows with the suction peak: the signature of
-// the coarse grid (192 cells around) and of the upwind dissipation at M 0.15 without
-// low-Mach preconditioning, not of the turbulence model (the friction part is close to
-// the flat-plate value 2 x 0.0033 at Re 6e6). Reported as misses, not loosened.
+// Upwind flux: the default modified HLLEW (Roe on these isentropic faces) with Rieper's
+// low-Mach fix (discretisation::low_mach_fix, roe.hpp). Without it Roe's acoustic
+// dissipation, O(1/M) too large at M 0.15, adds spurious pressure drag (the Euler check
+// test_low_mach_euler: 0.0220 -> 0.00157 on 64^2 at alpha 0).
+//
+// Measured with the fix (18 Dec, nice 10 at load average 8-10 on 2 cores: 477 + 540 + 515 s
+// = 25.5 min):
+//   alpha  0   : CL -0.00000              CD 0.00820 (Ladson 0.00808, +1.5 %), friction 0.00685
+//   alpha  4.06: CL 0.4561 (0.4348, +4.9 %) CD 0.00902 (0.00838, +7.6 %),  friction 0.00673
+//   alpha 10.13: CL 1.1123 (1.0760, +3.4 %) CD 0.01449 (0.01180, +22.9 %), friction 0.00608
+//   lift slope 0..10 deg 0.1098 / deg against Ladson's 0.1079 (+1.8 %).
+// Without the fix (15 Dec): CD +12.1 / +18.5 / +33 %, CL +4.6 / +3.1 %. The fix brings CD
+// within 15 % at 0 and 4 deg; at 10 deg the pressure drag (CD minus friction: 0.0084)
+// still misses, reported, not loosened.
+//
+// Convergence (CD every 1000 iterations): alpha 0 from the free stream 0.01871, 0.01355,
+// 0.01134, 0.01020, ..., 0.00832 (12 000), 0.00828, 0.00825, 0.00823, 0.00822, 0.00821,
+// 0.00820 (18 000, settled, 6.5 orders); alpha 4.06 from alpha 0: 0.01099, 0.00987,
+// 0.00951, 0.00931, 0.00920, 0.00913, 0.00908, 0.00906, 0.00903, 0.00902 (10 000 cap,
+// 4.8 orders, CL still rising 0.15 % per 1000); alpha 10.13 from 4.06: 0.02375, 0.01808,
+// 0.01640, 0.01565, ..., 0.01464 (8000), 0.01455, 0.01449 (cap, 4.8 orders). The histories
+// are monotone and their successive differences fall by a constant factor (0.7 per 1000
+// for CD, 0.8 for CL at 4 deg): one slow mode, not a limit cycle of the Baldwin-Lomax
+// search or the limiter; the geometric limits are CD 0.00818 / 0.00899 / 0.01448 and
+// CL 0.459 at 4.06 deg (+5.6 %, over the 5 % target once converged). The slow mode is the
+// boundary layer's development (on a 96 x 48 grid at 4.06 deg the friction part carries
+// the drift: 0.0142 -> 0.0068 over 6000 iterations, the pressure part stays near 0.0039)
+// with local time steps set by the
+// wall-normal eigenvalues of cells of aspect ratio up to 1e4; the largest residual sits in
+// the wall cells. CFL 100 and 1000 give the same history on a 96 x 48 grid (LU-SGS's
+// diagonal, not the CFL, limits the step), so a larger CFL does not help.
 #include <doctest/doctest.h>
 
 #include <array>
