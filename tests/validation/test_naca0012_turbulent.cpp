@@ -43,10 +43,11 @@
 // CL 0.459 at 4.06 deg (+5.6 %, over the 5 % target once converged). The slow mode is the
 // boundary layer's development (on a 96 x 48 grid at 4.06 deg the friction part carries
 // the drift: 0.0142 -> 0.0068 over 6000 iterations, the pressure part stays near 0.0039)
-// with local time steps set by the
-// wall-normal eigenvalues of cells of aspect ratio up to 1e4; the largest residual sits in
-// the wall cells. CFL 100 and 1000 give the same history on a 96 x 48 grid (LU-SGS's
-// diagonal, not the CFL, limits the step), so a larger CFL does not help.
+// with local time steps set by the wall-normal eigenvalues of cells of aspect ratio up to
+// 1e4; the largest residual sits in the wall cells. CFL 100, 1000 and 10 000 give the same
+// history on a 96 x 48 grid (LU-SGS's diagonal, not the CFL, limits the step), so a larger
+// CFL does not help; a wall-normal line-implicit or preconditioned (Weiss-Smith) scheme
+// would be the remedy.
 #include <doctest/doctest.h>
 
 #include <array>
