@@ -70,7 +70,7 @@ T low_mach_scale(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, D
 ///   wave_-+ = (Dp -+ rho~ c~ Dvn) / (2 c~^2) (1, v~ -+ c~ n, H~ -+ c~ vn~).
 /// A degenerate face (S = 0) gives n = 0 and zero waves instead of NaN.
 ///
-/// low_mach = true is Rieper's low-Mach fix (J. Comput. Phys. 230, 2011, Eq. 21-22): the
+/// low_mach = true is Rieper's low-Mach fix (LMRoe, J. Comput. Phys. 230, 5263, 2011): the
 /// normal-velocity jump in the acoustic wave strengths is scaled by
 ///   z = min(1, M_loc),  M_loc = max(|v_l| / c_l, |v_r| / c_r),
 ///   wave_-+ = (Dp -+ rho~ c~ z Dvn) / (2 c~^2) (...).
