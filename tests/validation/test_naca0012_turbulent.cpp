@@ -31,6 +31,11 @@
 // within 15 % at 0 and 4 deg; at 10 deg the pressure drag (CD minus friction: 0.0084)
 // still misses, reported, not loosened.
 //
+// Grid: 256 x 128 (same first cell and far field), alpha 4.06 from the free stream with
+// the fix, 30 000 iterations (6.6 orders, CD settled to 0.01 % per 1000): CL 0.4582
+// (+5.4 %), CD 0.00883 (+5.4 %), friction 0.00673; against 0.00899 (the geometric limit
+// below) on 192 x 96: the pressure part 0.0023 -> 0.0021, friction unchanged.
+//
 // Convergence (CD every 1000 iterations): alpha 0 from the free stream 0.01871, 0.01355,
 // 0.01134, 0.01020, ..., 0.00832 (12 000), 0.00828, 0.00825, 0.00823, 0.00822, 0.00821,
 // 0.00820 (18 000, settled, 6.5 orders); alpha 4.06 from alpha 0: 0.01099, 0.00987,
