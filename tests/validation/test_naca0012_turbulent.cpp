@@ -34,7 +34,13 @@
 // Grid: 256 x 128 (same first cell and far field), alpha 4.06 from the free stream with
 // the fix, 30 000 iterations (6.6 orders, CD settled to 0.01 % per 1000): CL 0.4582
 // (+5.4 %), CD 0.00883 (+5.4 %), friction 0.00673; against 0.00899 (the geometric limit
-// below) on 192 x 96: the pressure part 0.0023 -> 0.0021, friction unchanged.
+// below) on 192 x 96: the pressure part 0.0023 -> 0.0021, friction unchanged. Alpha
+// 10.13 on 256 x 128 from the free stream, 25 000 iterations: CL 1.1192 (+4.0 %), CD
+// 0.01343 (+13.8 %), friction 0.00616, against 0.01449 on 192 x 96: the 10 deg miss is
+// mostly the grid. There the residual stalls at 3.4 orders from 14 000 iterations on,
+// its largest value in the trailing-edge wall cells (i = 0 / n - 1, j = 0), while CL
+// wiggles by 3e-4: chatter at the sharp trailing edge (limiter or the Baldwin-Lomax
+// search where the two boundary layers meet), not seen at 4.06 deg.
 //
 // Convergence (CD every 1000 iterations): alpha 0 from the free stream 0.01871, 0.01355,
 // 0.01134, 0.01020, ..., 0.00832 (12 000), 0.00828, 0.00825, 0.00823, 0.00822, 0.00821,
