@@ -18,6 +18,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -321,7 +322,7 @@ TEST_CASE("sst grid, subsonic coarse: 30 blocks, valid cells, free stream kept, 
   const std::size_t expected =
       std::size_t(ni) * (sp.n_span_inboard + sp.n_span_outboard + sp.n_span_outer) * 2 * sp.n_theta;
   CHECK(g.blocks.size() == 30);
-  CHECK(expected == 89984);
+  CHECK(expected == 92416);
   check_sst_grid(g, expected);
   const sst_geometry geo;
   const double L = kLength / kMac, rb = geo.design().base_radius_m / kMac;
@@ -417,6 +418,88 @@ TEST_CASE("sst grid, subsonic coarse: 30 blocks, valid cells, free stream kept, 
     MESSAGE("10 iterations: density residual " << first << " -> " << last);
     CHECK(last < first);
   }
+}
+
+namespace {
+
+/// Length of cell (i, j, k) along i: the mean of its four i-edges.
+double i_length(const block<3>& b, int i, int j, int k) {
+  double l = 0.0;
+  for (int dj = 0; dj < 2; ++dj)
+    for (int dk = 0; dk < 2; ++dk) l += norm(b.node(i + 1, j + dj, k + dk) - b.node(i, j + dj, k + dk));
+  return 0.25 * l;
+}
+
+struct stretch {
+  double inside = 0.0, across = 0.0;  ///< largest ratio of i-neighbours' lengths
+  svec<double, 3> where_inside{}, where_across{};
+  int n_across = 0;  ///< cell pairs compared across block interfaces
+};
+
+/// Largest ratio max(a / b, b / a) of the i-lengths of i-neighbouring cells, inside the
+/// blocks and across the i-interfaces between them (the neighbour across block b's imax
+/// face is the cell of the block whose imin face has the same nodes).
+stretch i_stretching(const generated_grid<3>& g) {
+  stretch s;
+  std::map<std::array<double, 3>, std::pair<int, std::array<int, 2>>> imin;  // face's first node -> block, (j, k)
+  for (std::size_t n = 0; n < g.blocks.size(); ++n) {
+    const auto& b = g.blocks[n];
+    for (int k = 0; k < b.n(2); ++k)
+      for (int j = 0; j < b.n(1); ++j) {
+        const auto x = b.node(0, j, k);
+        imin[{x[0], x[1], x[2]}] = {int(n), {j, k}};
+        for (int i = 0; i + 1 < b.n(0); ++i) {
+          const double a = i_length(b, i, j, k), c = i_length(b, i + 1, j, k), r = std::max(a / c, c / a);
+          if (r > s.inside) s.inside = r, s.where_inside = b.node(i + 1, j, k);
+        }
+      }
+  }
+  for (const auto& b : g.blocks) {
+    const int ni = b.n(0);
+    for (int k = 0; k < b.n(2); ++k)
+      for (int j = 0; j < b.n(1); ++j) {
+        const auto x = b.node(ni, j, k);
+        const auto it = imin.find({x[0], x[1], x[2]});
+        if (it == imin.end()) continue;  // an outer boundary
+        const auto& d = g.blocks[std::size_t(it->second.first)];
+        const auto [dj, dk] = it->second.second;
+        if (!(d.node(0, dj + 1, dk + 1) == b.node(ni, j + 1, k + 1))) continue;  // not the same face
+        const double a = i_length(b, ni - 1, j, k), c = i_length(d, 0, dj, dk), r = std::max(a / c, c / a);
+        ++s.n_across;
+        if (r > s.across) s.across = r, s.where_across = x;
+      }
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("sst grid, subsonic: x spacing stretches by at most 1.45 per cell, inside blocks and across interfaces") {
+  // The M 0.9 steady residual stalled where the tip's clustered chord (end steps 0.0028 m)
+  // met upstream and wake steps of 0.025 m: i-neighbours differed by up to 10x at the tip's
+  // LE and TE and, carried along the stations beyond the tip, on the block corners there.
+  // The chord's end steps now widen where the chord is short (match_chord_ends) and the
+  // upstream, wake, ahead and sting cells grow geometrically by at most max_stretch.
+  const auto sp = sst_spec::coarse_subsonic();
+  const auto g = sst_wing_body_grid(sp);
+  const auto s = i_stretching(g);
+  MESSAGE("subsonic coarse: largest i-neighbour length ratio " << s.inside << " inside blocks (at x "
+          << s.where_inside[0] << ", r " << std::hypot(s.where_inside[1], s.where_inside[2]) << "), " << s.across
+          << " across " << s.n_across << " interface cell pairs (at x " << s.where_across[0] << ", r "
+          << std::hypot(s.where_across[1], s.where_across[2]) << "); max_stretch " << sp.max_stretch);
+  CHECK(s.n_across > 1000);  // the 4 i-interfaces of each half, 38 x 16 cells each
+  CHECK(s.inside <= sp.max_stretch + 1e-9);
+  CHECK(s.across <= sp.max_stretch + 1e-9);
+  // the earlier layout (8 wake cells, the root's chord clustering everywhere, growth capped
+  // at 1.35 by widening the first upstream and wake steps) had the jump: the check can fail
+  auto old = sp;
+  old.n_wake = 8;
+  old.max_stretch = 1.35;
+  old.match_chord_ends = false;
+  const auto so = i_stretching(sst_wing_body_grid(old));
+  MESSAGE("earlier layout: " << so.inside << " inside blocks (at x " << so.where_inside[0] << ", r "
+          << std::hypot(so.where_inside[1], so.where_inside[2]) << "), " << so.across << " across");
+  CHECK(std::max(so.inside, so.across) > 5.0);
 }
 
 TEST_CASE("sst grid, subsonic: a bad inflow distance is refused; the M 2 grid does not depend on the subsonic inputs") {

@@ -1,5 +1,5 @@
 # The M 0.9 SST built-in cases and the subsonic SST grid through the built program: listed,
-# valid (30 blocks, 89 984 cells), a bad regime refused naming the option, and a few
+# valid (30 blocks, 92 416 cells), a bad regime refused naming the option, and a few
 # steady iterations and gust steps of the one-minus-cosine case run to a summary; the
 # flexible case listed and valid, and one gust step of it with its six plate modes on
 # the SST grid (the deformed grid valid, the q columns in history.csv).
@@ -31,11 +31,11 @@ set(failures 0)
 include("${CMAKE_CURRENT_LIST_DIR}/expect_status.cmake")
 
 expect(0 "sst-m0p9-harmonic.*sst-m0p9-one-minus-cosine.*sst-m0p9-one-minus-cosine-flexible" list)
-expect(0 "30 blocks, 89984 cells" check builtin:sst-m0p9-harmonic)
-expect(0 "30 blocks, 89984 cells" check builtin:sst-m0p9-one-minus-cosine)
-expect(0 "30 blocks, 89984 cells" check builtin:sst-m0p9-one-minus-cosine-flexible)
+expect(0 "30 blocks, 92416 cells" check builtin:sst-m0p9-harmonic)
+expect(0 "30 blocks, 92416 cells" check builtin:sst-m0p9-one-minus-cosine)
+expect(0 "30 blocks, 92416 cells" check builtin:sst-m0p9-one-minus-cosine-flexible)
 expect(2 "regime = transonic: expected supersonic or subsonic" grid sst regime=transonic --out bad.xyz)
-expect(0 "30 blocks, 89984 cells" grid sst level=coarse regime=subsonic --out sub.xyz)
+expect(0 "30 blocks, 92416 cells" grid sst level=coarse regime=subsonic --out sub.xyz)
 expect(0 "" run short.toml --out short)
 if(NOT EXISTS "${WORK}/short/summary.json" OR NOT EXISTS "${WORK}/short/history.csv")
   message(SEND_ERROR "run short.toml: no summary.json / history.csv")

@@ -85,8 +85,15 @@
 /// the whole j = 0 face). Ahead of the nose j = 0 is the axis (rho = 0): its faces have
 /// zero area and carry no flux (apply_bc and the fluxes guard the zero area); the cells
 /// touching it are wedges of positive volume. Beyond the tip the stations relax towards
-/// uniform over [inflow, outflow]. Coarse: 16 upstream, 32 chord, 8 wake, 8 ahead, 10 sting
-/// cells along x (74), 10 + 14 + 14 radially, 16 per half in theta: 89,984 cells, 30 blocks.
+/// uniform over [inflow, outflow]. Coarse: 16 upstream, 32 chord, 10 wake, 8 ahead, 10 sting
+/// cells along x (76), 10 + 14 + 14 radially, 16 per half in theta: 92,416 cells, 30 blocks.
+/// Along x neighbouring cells differ by at most max_stretch = 1.45 (inside blocks and
+/// across their interfaces, tests/mesh/test_sst_grid.cpp): the chord's end steps widen
+/// where the chord is short (match_chord_ends; uniform chord spacing at the tip, the root's
+/// clustering kept inboard) and the upstream and wake cells continue them geometrically.
+/// The earlier layout (8 wake cells, the root's chord clustering at every station, growth
+/// capped at 1.35 by widening the first upstream/wake step) had a ratio of 10 at the tip's
+/// LE and TE, carried out along the stations beyond the tip.
 /// Euler at M 0.9 (squall run builtin:sst-m0p9-harmonic): CL 0.0511 at 1 deg, 0.1039 at
 /// 2 deg, CL_alpha 3.03 per rad; the residual stalls after 1.5 - 2 orders (limit cycle;
 /// CL wanders by +-3 %: 0.0998 .. 0.1061 over iterations 300 .. 600).
@@ -270,6 +277,15 @@ struct sst_spec {
   int n_sting = 10;                ///< fuselage base to the outflow plane (along the sting)
   double inflow_ahead = 5.0;       ///< inflow plane x = -inflow_ahead, MACs ahead of the nose tip
   double outflow_behind = 3.5;     ///< outflow plane, MACs behind the fuselage base
+  /// Largest ratio of neighbouring steps along x upstream, in the wake, ahead of the cone
+  /// and along the sting (geometric growth; the first step grows when n cells cannot
+  /// cover the length within it).
+  double max_stretch = 1.35;
+  /// Subsonic: widen the chord's end steps per station (less cosine clustering) until the
+  /// upstream and wake cells continue them within max_stretch. Without it the tip's
+  /// 0.29 m chord keeps the root's clustering (end steps 0.0028 m) next to upstream and
+  /// wake steps of 0.025 m (ratio 9), and the region beyond the tip carries that jump.
+  bool match_chord_ends = false;
 
   /// \brief 80,784 cells.
   static sst_spec coarse() { return {}; }
@@ -277,14 +293,16 @@ struct sst_spec {
   static sst_spec medium() { return scaled(1.6); }
   /// \brief About 16x coarse (1,262,250 cells).
   static sst_spec fine() { return scaled(2.5); }
-  /// \brief Subsonic (M 0.9) coarse grid: 89,984 cells, farfield cylinder at 6 MAC.
+  /// \brief Subsonic (M 0.9) coarse grid: 92,416 cells, farfield cylinder at 6 MAC.
   static sst_spec coarse_subsonic() {
     sst_spec s;
     s.subsonic = true;
     s.farfield_radius = 6.0;
     s.n_upstream = 16;
     s.n_chord = 32;
-    s.n_wake = 8;
+    s.n_wake = 10;
+    s.max_stretch = 1.45;
+    s.match_chord_ends = true;
     s.n_span_outer = 14;
     s.n_theta = 16;
     return s;
@@ -384,22 +402,36 @@ inline generated_grid<3> sst_wing_body_grid(const sst_spec& sp = sst_spec::coars
     const double a = (y[std::size_t(j)] - R) / (yk - R);
     return r + (yk - r) * a;
   };
-  // Chordwise fractions (shared by every station): cosine/uniform blend.
-  std::vector<double> xi(std::size_t(sp.n_chord) + 1);
-  for (int m = 0; m <= sp.n_chord; ++m) {
-    const double u = double(m) / sp.n_chord;
-    xi[std::size_t(m)] = 0.25 * u + 0.75 * 0.5 * (1.0 - std::cos(pi * u));
-  }
-  xi.back() = 1.0;
-  const double dxi = xi[1];
+  // Chordwise fractions per station j <= j_tip: a blend b u + (1 - b) (1 - cos pi u) / 2,
+  // b = 0.25 (LE and TE clustered); with match_chord_ends b grows where the chord is short
+  // so that the end step c dxi is at least 1 / max_stretch of the smallest first step
+  // with which n_upstream (n_wake) geometric cells within max_stretch reach the cone (the
+  // fuselage end): the x spacing is then continuous across LE and TE within max_stretch.
+  const double q = sp.max_stretch;
+  auto min_first = [q](int n, double total) { return total * (q - 1.0) / (std::pow(q, n) - 1.0); };
+  const double u1 = 1.0 / sp.n_chord, c1 = 0.5 * (1.0 - std::cos(pi * u1));
+  std::vector<std::vector<double>> XI(std::size_t(j_tip) + 1);
   // Upstream and wake fractions per station j <= j_tip (from the nominal station),
-  // first steps matching the chord's at LE and TE, ratio at most 1.35.
+  // first steps matching the chord's at LE and TE, ratio at most max_stretch.
   std::vector<std::vector<double>> U(std::size_t(j_tip) + 1), W(std::size_t(j_tip) + 1);
   for (int j = 0; j <= j_tip; ++j) {
     const double yj = y[std::size_t(j)], c = geo.chord(yj);
     const double up = geo.x_le(yj) - yj * cot_phi, wk = L - geo.x_te(yj);
-    const auto pu = detail::sst::clustered_points(sp.n_upstream, up, c * dxi, 1.35);
-    const auto pw = detail::sst::clustered_points(sp.n_wake, wk, c * dxi, 1.35);
+    double b = 0.25;
+    if (sp.match_chord_ends) {
+      const double need = std::max(min_first(sp.n_upstream, up), min_first(sp.n_wake, wk)) / (q * c);
+      b = std::clamp((need - c1) / (u1 - c1), 0.25, 1.0);
+    }
+    auto& xi = XI[std::size_t(j)];
+    xi.resize(std::size_t(sp.n_chord) + 1);
+    for (int m = 0; m <= sp.n_chord; ++m) {
+      const double u = double(m) / sp.n_chord;
+      xi[std::size_t(m)] = b * u + (1.0 - b) * 0.5 * (1.0 - std::cos(pi * u));
+    }
+    xi.back() = 1.0;
+    const double dxi = xi[1];
+    const auto pu = detail::sst::clustered_points(sp.n_upstream, up, c * dxi, q);
+    const auto pw = detail::sst::clustered_points(sp.n_wake, wk, c * dxi, q);
     auto& u = U[std::size_t(j)];
     auto& w = W[std::size_t(j)];
     u.resize(std::size_t(sp.n_upstream) + 1);
@@ -415,7 +447,7 @@ inline generated_grid<3> sst_wing_body_grid(const sst_spec& sp = sst_spec::coars
   auto x_on_station = [&](int i, int j, double rho) {
     const double xin = rho * cot_phi, le = geo.x_le(rho), te = geo.x_te(rho);
     if (i <= i_le) return xin + (le - xin) * U[std::size_t(j)][std::size_t(i)];
-    if (i <= i_te) return le + (te - le) * xi[std::size_t(i - i_le)];
+    if (i <= i_te) return le + (te - le) * XI[std::size_t(j)][std::size_t(i - i_le)];
     return te + (L - te) * W[std::size_t(j)][std::size_t(i - i_te)];
   };
   std::vector<double> X(std::size_t(NI + 1) * (NJ + 1)), P(X.size());
@@ -464,13 +496,13 @@ inline generated_grid<3> sst_wing_body_grid(const sst_spec& sp = sst_spec::coars
       for (int i = 0; i <= NI; ++i) Xs[ats(off + i, j)] = X[at(i, j)], Ps[ats(off + i, j)] = P[at(i, j)];
       Xs[ats(NIt - sp.n_sting, j)] = L;
       const double xc = X[at(0, j)];
-      const auto pa = detail::sst::clustered_points(sp.n_ahead, xc - x_in, X[at(1, j)] - xc, 1.35);
+      const auto pa = detail::sst::clustered_points(sp.n_ahead, xc - x_in, X[at(1, j)] - xc, q);
       for (int m = 1; m <= sp.n_ahead; ++m) {
         const double x = m == sp.n_ahead ? x_in : xc - pa[std::size_t(m)];
         Xs[ats(off - m, j)] = x;
         Ps[ats(off - m, j)] = rho_of(j, x);
       }
-      const auto ps = detail::sst::clustered_points(sp.n_sting, x_out - L, L - X[at(NI - 1, j)], 1.35);
+      const auto ps = detail::sst::clustered_points(sp.n_sting, x_out - L, L - X[at(NI - 1, j)], q);
       for (int m = 1; m <= sp.n_sting; ++m) {
         const double x = m == sp.n_sting ? x_out : L + ps[std::size_t(m)];
         Xs[ats(off + NI + m, j)] = x;
