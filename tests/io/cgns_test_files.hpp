@@ -20,8 +20,9 @@ using range3 = std::array<int, 3>;
 
 class cgns_out {
  public:
-  cgns_out(const std::filesystem::path& p, int cell_dim, int phys_dim) : m_dim(cell_dim) {
-    REQUIRE(cg_set_file_type(CG_FILE_HDF5) == CG_OK);
+  cgns_out(const std::filesystem::path& p, int cell_dim, int phys_dim, int file_type = CG_FILE_HDF5)
+      : m_dim(cell_dim) {
+    REQUIRE(cg_set_file_type(file_type) == CG_OK);
     REQUIRE(cg_open(p.string().c_str(), CG_MODE_WRITE, &m_fn) == CG_OK);
     REQUIRE(cg_base_write(m_fn, "Base", cell_dim, phys_dim, &m_B) == CG_OK);
   }

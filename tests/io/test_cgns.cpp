@@ -52,8 +52,8 @@ struct two_zones_2d {
     D.compute_metrics();
   }
   void write(const std::filesystem::path& p, test::range3 a_transform = {-1, -2, 0}, bool d_record = true,
-             test::range3 a_dlo = {5, 4, 0}, test::range3 a_dhi = {5, 1, 0}) const {
-    cgns_out f(p, 2, 2);
+             test::range3 a_dlo = {5, 4, 0}, test::range3 a_dhi = {5, 1, 0}, int file_type = CG_FILE_HDF5) const {
+    cgns_out f(p, 2, 2, file_type);
     const int za = f.zone("A", A), zd = f.zone("D", D);
     f.bc(za, "inflow", CGNS_ENUMV(BCFarfield), {1, 1}, {1, 4});
     f.bc(za, "plate", CGNS_ENUMV(BCWallInviscid), {1, 1}, {3, 1});
@@ -100,6 +100,27 @@ TEST_CASE("2D: zones, boundary conditions and 1-to-1 records of a cgnslib file")
   const auto links = find_interfaces(r.blocks, r.patches);
   CHECK(links.size() == 2u * 2 * 3);
   CHECK_NOTHROW(check_cgns_connectivity(p.string(), r, links));
+}
+
+TEST_CASE("2D: the same grid in an ADF container (cgnslib 3.4's signature, high bits set) is read alike") {
+  const two_zones_2d g;
+  const auto p = scratch("two_2d.adf.cgns");
+  g.write(p, {-1, -2, 0}, true, {5, 4, 0}, {5, 1, 0}, CG_FILE_ADF);
+  std::ifstream raw(p, std::ios::binary);
+  char head[4] = {};
+  raw.read(head, 4);
+  // what this libcgns writes: "@(#)" with the high bit of each byte set
+  CHECK((static_cast<unsigned char>(head[0]) & 0x7fu) == '@');
+  CHECK(has_cgns_signature(p));
+  CHECK(detect_grid_format(p) == grid_file_format::cgns);
+  CHECK(cgns_dimension(p) == 2);
+  const auto r = read_cgns<2>(p);
+  REQUIRE(r.blocks.size() == 2);
+  CHECK(same_nodes(r.blocks[0], g.A));
+  CHECK(same_nodes(r.blocks[1], g.D));
+  CHECK(r.patches.size() == 7);
+  CHECK(r.connections.size() == 2);
+  REQUIRE(cg_set_file_type(CG_FILE_HDF5) == CG_OK);
 }
 
 TEST_CASE("2D: a record whose transform disagrees with the points is an error naming zones and ranges") {
