@@ -15,6 +15,13 @@
 ///
 /// The contract: the reader returns blocks with positive volumes, or throws
 /// squall::input_error (cgns_error is one) naming the file. Anything else is a defect.
+///
+/// Speed: an HDF5 container costs some 90 ms per input to write and read (four
+/// open/close cycles of libhdf5: the write, cgns_dimension, and read_cgns's own two), so
+/// libFuzzer reached only a few per second under ASan. Seven inputs in eight are written
+/// as ADF (cgnslib's other container, about 6x cheaper), the eighth (last byte = 7 mod 8)
+/// as HDF5; both are read as the program reads a grid (signature check, cg_open, which
+/// takes either container). The file is on /dev/shm (memory) where it exists.
 
 #include <unistd.h>
 
@@ -27,6 +34,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "fuzz_harness.hpp"
@@ -63,8 +71,8 @@ inline const std::array<CGNS_ENUMT(BCType_t), 12>& fuzz_bc_types() {
 }
 
 /// \brief The file the bytes describe; false when cgnslib itself refused to write it.
-inline bool write_fuzz_cgns(byte_source& in, const std::string& path) {
-  if (cg_set_file_type(CG_FILE_HDF5) != CG_OK) return false;
+inline bool write_fuzz_cgns(byte_source& in, const std::string& path, bool hdf5 = true) {
+  if (cg_set_file_type(hdf5 ? CG_FILE_HDF5 : CG_FILE_ADF) != CG_OK) return false;
   int fn = -1;
   if (cg_open(path.c_str(), CG_MODE_WRITE, &fn) != CG_OK) return false;
   bool ok = true;
@@ -215,10 +223,15 @@ void read_fuzz_cgns(const std::string& path) {
 /// \brief One CGNS input. Returns whether the reader accepted the file (false also when
 /// cgnslib refused to write what the bytes asked for: nothing to read then).
 inline bool cgns_one(const std::uint8_t* data, std::size_t size) {
-  static const std::string path =
-      (std::filesystem::temp_directory_path() / ("squall-fuzz-" + std::to_string(::getpid()) + ".cgns")).string();
+  static const std::string path = [] {
+    std::error_code ec;
+    const std::filesystem::path shm("/dev/shm");
+    const auto dir = std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();
+    return (dir / ("squall-fuzz-" + std::to_string(::getpid()) + ".cgns")).string();
+  }();
   byte_source in(data, size);
-  if (!detail::write_fuzz_cgns(in, path)) return false;
+  const bool hdf5 = size > 0 && data[size - 1] % 8 == 7;
+  if (!detail::write_fuzz_cgns(in, path, hdf5)) return false;
   try {
     if (cgns_dimension(path) == 2)
       detail::read_fuzz_cgns<2>(path);

@@ -138,8 +138,16 @@ std::vector<halo_link> find_interfaces(const std::vector<block<Dim, Real>>& bloc
   if (cands.empty()) return {};
   // Spatial hash on face centres with buckets of the smallest face size.
   const double hb = hmin > 0.0 && hmin < std::numeric_limits<double>::max() ? hmin : 1.0;
+  // Bucket indices are clamped to +-2^62 (NaN to 0): a damaged grid's far-off or
+  // non-finite node (found by fuzzing the CGNS reader: a coordinate of 1e300) would
+  // otherwise overflow the conversion to an integer (undefined behaviour). Such faces land
+  // in the end buckets; the corner comparison below still decides every match.
   auto key_of = [&](const svec<double, Dim>& x, std::array<long long, 3>& q) {
-    for (int e = 0; e < 3; ++e) q[e] = e < Dim ? (long long)std::floor(x[e] / hb) : 0;
+    constexpr double lim = 4611686018427387904.0;  // 2^62
+    for (int e = 0; e < 3; ++e) {
+      const double v = e < Dim ? std::floor(x[e] / hb) : 0.0;
+      q[e] = v >= -lim && v <= lim ? (long long)v : v > lim ? (long long)lim : v < -lim ? -(long long)lim : 0;
+    }
   };
   auto hash = [](const std::array<long long, 3>& q) {
     return std::uint64_t(q[0]) * 73856093ULL ^ std::uint64_t(q[1]) * 19349663ULL ^
@@ -168,7 +176,13 @@ std::vector<halo_link> find_interfaces(const std::vector<block<Dim, Real>>& bloc
     const auto x = A.centre + shift;
     std::array<long long, 3> q0;
     key_of(x, q0);
-    const int reach = std::max(1, int(std::ceil(A.size * 1e-3 / hb)) + 1);
+    // Buckets searched around the centre: far enough to find a near miss (1e-3 of the
+    // face's size) for the message; at most 16, so that a damaged grid's huge face cannot
+    // make the search unbounded (a hang) or overflow the conversion. Matches to rel_tol are
+    // still found for faces up to 1.6e7 times the smallest; the near misses of faces over
+    // 16 000 times it are then reported as unmatched faces.
+    const double want = std::ceil(A.size * 1e-3 / hb) + 1.0;
+    const int reach = want >= 1.0 && want <= 16.0 ? int(want) : want > 16.0 ? 16 : 1;
     const int rz = Dim == 3 ? reach : 0;
     for (int dz = -rz; dz <= rz && match[c] < 0; ++dz)
       for (int dy = -reach; dy <= reach && match[c] < 0; ++dy)
