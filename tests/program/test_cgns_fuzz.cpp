@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 TEST_CASE("fuzz regressions: CGNS reader, seeded random structures and recorded inputs") {
   // no bytes: the common path, a valid 2D zone with a wall on every face
   CHECK(squall::fuzz::cgns_one(nullptr, 0));
-  // about 25 ms per input (an HDF5 file written and read): 600 of them
+  // a file written and read per input (ADF, one in eight HDF5: about 22 ms of CPU under
+  // ASan, 90 ms with HDF5 only): 600 of them
   std::mt19937_64 rng(2026);
   int accepted = 0, refused = 0;
   for (int n = 0; n < 600; ++n) {

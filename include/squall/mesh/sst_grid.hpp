@@ -94,9 +94,11 @@
 /// The earlier layout (8 wake cells, the root's chord clustering at every station, growth
 /// capped at 1.35 by widening the first upstream/wake step) had a ratio of 10 at the tip's
 /// LE and TE, carried out along the stations beyond the tip.
-/// Euler at M 0.9 (squall run builtin:sst-m0p9-harmonic): CL 0.0511 at 1 deg, 0.1039 at
-/// 2 deg, CL_alpha 3.03 per rad; the residual stalls after 1.5 - 2 orders (limit cycle;
-/// CL wanders by +-3 %: 0.0998 .. 0.1061 over iterations 300 .. 600).
+/// Euler at M 0.9, alpha 2 deg (the steady start of squall run builtin:sst-m0p9-harmonic):
+/// CL 0.1038 after 1500 iterations (0.1039 on the earlier layout, 0.0511 there at 1 deg,
+/// CL_alpha 3.03 per rad). The residual still stalls after about 2 orders (2.07 after 1500
+/// iterations, 1.96 on the earlier layout: the smoother x spacing did not cure the limit
+/// cycle) and CL wanders by +-3 % (0.1001 .. 0.1060 over iterations 300 .. 600).
 
 #include <algorithm>
 #include <array>
