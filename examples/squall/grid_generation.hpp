@@ -63,7 +63,7 @@ inline const std::vector<grid_kind_info>& grid_kind_table() {
       {"oneram6", "single-block O-H grid around the ONERA M6 wing (3D, root chord 1)",
        {{"level", "coarse", "coarse (32 k cells) | medium (246 k cells) | tiny (1.9 k cells, for tests)"}}},
       {"sst", "SST-like (NEXST-1 type) wing-body half model, 30 blocks (3D, grid unit = MAC 2.754 m)",
-       {{"level", "coarse", "coarse (81 k cells) | medium (332 k) | fine (1.26 M); subsonic: 90 k | 370 k | 1.4 M"},
+       {{"level", "coarse", "coarse (81 k cells) | medium (332 k) | fine (1.26 M); subsonic: 92 k | 381 k | 1.44 M"},
         {"regime", "supersonic",
          "supersonic (M 2: inflow cone at the nose, outflow at the base, farfield 2 MAC) | subsonic (M 0.9: "
          "inflow 5 MAC ahead, sting to 3.5 MAC behind the base, farfield 6 MAC)"}}},
