@@ -229,6 +229,15 @@ inline bool cgns_one(const std::uint8_t* data, std::size_t size) {
     const auto dir = std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();
     return (dir / ("squall-fuzz-" + std::to_string(::getpid()) + ".cgns")).string();
   }();
+  // removed at exit: /dev/shm is memory, and every CI replay would leave one behind
+  struct remover {
+    const std::string& p;
+    ~remover() {
+      std::error_code ec;
+      std::filesystem::remove(p, ec);
+    }
+  };
+  static const remover cleanup{path};
   byte_source in(data, size);
   const bool hdf5 = size > 0 && data[size - 1] % 8 == 7;
   if (!detail::write_fuzz_cgns(in, path, hdf5)) return false;
