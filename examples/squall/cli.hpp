@@ -55,6 +55,7 @@ struct cli_options {
   int split_blocks = 0;                             ///< --blocks N (0: not given)
   std::optional<std::filesystem::path> split_case;  ///< --case CASE.toml
   sensitivity_input wrt = sensitivity_input::alpha;  ///< cla --wrt NAME (run_options.hpp's sensitivity_inputs)
+  int wrt_mode = 0;  ///< cla --wrt mode_frequency:N: the elastic mode N (1-based)
 };
 
 /// \brief The text of `squall --help`.
@@ -65,9 +66,11 @@ inline std::string usage_text() {
          "usage:\n"
          "  squall run [CASE.toml | builtin:NAME] [--out DIR] [--threads N] [--restart FILE] [--force]\n"
          "  squall check CASE.toml       validate the case and its grid, print a summary, do not solve\n"
-         "  squall cla CASE.toml [--wrt alpha|mach|gust_amplitude|mass|pitch_frequency] [--out DIR] [--threads N] [--force]\n"
+         "  squall cla CASE.toml [--wrt alpha|mach|gust_amplitude|mass|pitch_frequency|mode_frequency:N]\n"
+         "                    [--out DIR] [--threads N] [--force]\n"
          "                               complex-step dCL, dCD, dCM by alpha (default) or the Mach number;\n"
          "                               unsteady direct-coupling cases: d(dn(t)) by gust amplitude, mass, pitch frequency\n"
+         "                               or the frequency of elastic mode N (dof = \"modal\")\n"
          "  squall grid KIND [key=value ...] --out FILE [--force]\n"
          "                               write a generated grid (PLOT3D multi-block)\n"
          "  squall grid split IN --blocks N --out OUT [--case CASE.toml] [--force]\n"
@@ -175,9 +178,20 @@ inline cli_options parse_command_line(std::span<const std::string> args) {
     else if (arg == "--blocks") o.split_blocks = detail::parse_count(arg, *value);
     else if (arg == "--case") o.split_case = *value;
     else if (arg == "--wrt") {
+      // NAME, or NAME:N for an input of one of several modes (mode_frequency:2)
+      const auto colon = value->find(':');
+      const std::string name = value->substr(0, colon);
       const auto r = std::find_if(sensitivity_inputs.begin(), sensitivity_inputs.end(),
-                                  [&](const sensitivity_row& x) { return x.name == *value; });
+                                  [&](const sensitivity_row& x) { return x.name == name; });
       if (r == sensitivity_inputs.end()) throw usage_error("--wrt " + *value + ": expected " + sensitivity_names());
+      if (!r->indexed && colon != std::string::npos)
+        throw usage_error("--wrt " + *value + ": " + name + " takes no mode number (expected " + name + ")");
+      if (r->indexed) {
+        const std::string_view n = colon == std::string::npos ? std::string_view() : std::string_view(*value).substr(colon + 1);
+        const auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), o.wrt_mode);
+        if (n.empty() || ec != std::errc() || p != n.data() + n.size() || o.wrt_mode < 1)
+          throw usage_error("--wrt " + *value + ": expected " + name + ":N, N the elastic mode (1, 2, ...)");
+      }
       o.wrt = r->input;
     }
   }
@@ -307,7 +321,12 @@ inline int dispatch(const cli_options& o, std::ostream& out, std::ostream& err) 
   if (o.command == "cla") {
     run_options ro;
     ro.wrt = o.wrt;
-    const case_config cfg = prepare_run(o, o.case_spec, o.wrt == sensitivity_input::alpha ? std::string("-cla") : "-cla-" + std::string(sensitivity_of(o.wrt).name), ro, err);
+    ro.mode = o.wrt_mode;
+    const std::string suffix = o.wrt == sensitivity_input::alpha
+                                   ? std::string("-cla")
+                                   : "-cla-" + std::string(sensitivity_of(o.wrt).name) +
+                                         (o.wrt_mode > 0 ? std::to_string(o.wrt_mode) : std::string());
+    const case_config cfg = prepare_run(o, o.case_spec, suffix, ro, err);
     return with_run_log(out, ro.out_dir, ranks().root(), ro.restart.has_value(), [&](std::ostream& log) { return run_cla(cfg, ro, log); });
   }
   if (o.command == "grid") {

@@ -9,3 +9,4 @@ squall_test(test_elastic_supersonic test_elastic_supersonic.cpp LABELS slow TIME
 squall_test(test_typical_section test_typical_section.cpp)
 squall_test(test_isogai_flutter test_isogai_flutter.cpp LABELS slow TIMEOUT 5400)
 squall_test(test_coupled_complex_step test_coupled_complex_step.cpp)
+squall_test(test_elastic_complex_step test_elastic_complex_step.cpp)

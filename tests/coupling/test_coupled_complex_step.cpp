@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "coupling/biconvex_cruise.hpp"
 #include "solver/mapped_grid.hpp"
 #include "squall/coupling/direct_coupling.hpp"
 #include "squall/gust/gust_field.hpp"
@@ -31,12 +32,13 @@
 #include "squall/solver/complex_step.hpp"
 
 using namespace squall;
+using squall::test::relative_gap;
 
 namespace {
 
 using cplx = std::complex<double>;
 constexpr double h_cs = 1e-30;
-constexpr double mach = 2.0, alpha = 1.0 * M_PI / 180.0, C1_base = 0.1, w0_base = 0.02, gradient = 2.0;
+constexpr double C1_base = 0.1, w0_base = 0.02, gradient = 2.0;
 constexpr double dt = 0.1;
 constexpr int steps = 40, subiterations = 3;
 
@@ -53,59 +55,7 @@ struct coupled_inputs {
 };
 constexpr double spring = 0.3;  ///< the plunge spring (reduced omega) of the frequency runs
 
-struct cruise_case {
-  generated_grid<2> grid;
-  discretisation disc;
-  steady_settings set;
-  reference_values<2> ref;
-  euler_solver<2> cruise;  ///< the converged steady state, the start of every run
-
-  static generated_grid<2> make_grid() {
-    biconvex_spec sp;
-    sp.n_upstream = 12;
-    sp.n_chord = 30;
-    sp.n_downstream = 18;
-    sp.n_normal = 10;
-    return biconvex_hgrid(sp);
-  }
-  static discretisation make_disc() {
-    discretisation d;
-    d.flux = flux_type::modified_hllew;
-    d.order = 3;
-    d.limiter = limiter_type::van_albada;
-    return d;
-  }
-  static steady_settings make_settings() {
-    steady_settings st;
-    st.cfl = 1e4;
-    st.cfl_start = 5.0;
-    st.cfl_ramp_iterations = 40;
-    return st;
-  }
-  cruise_case()
-      : grid(make_grid()), disc(make_disc()), set(make_settings()),
-        cruise(grid.blocks, grid.patches, {mach, alpha}, disc, set) {
-    ref.moment_centre = {0.25, 0.0};
-    double r0 = 0.0;
-    for (int it = 1; it <= 1500; ++it) {
-      const double r = cruise.iterate();
-      if (it == 1) r0 = r;
-      if (r < 1e-13 * r0) break;
-    }
-  }
-
-  /// The flow at cruise in storage Real (complex: the real state, zero imaginary parts).
-  template <class Real>
-  euler_solver<2, Real> start() const {
-    euler_solver<2, Real> s(convert_blocks<Real>(grid.blocks), grid.patches, {Real(mach), Real(alpha)}, disc, set);
-    for (std::size_t b = 0; b < grid.blocks.size(); ++b) {
-      const auto& src = cruise.q(b).raw();
-      auto& dst = s.q(b).raw();
-      for (std::size_t i = 0; i < src.size(); ++i) dst[i] = Real(src[i]);
-    }
-    return s;
-  }
-
+struct cruise_case : test::biconvex_cruise {
   /// One coupled run with the inputs W0 = w0, C1 = C1_base / m (m the mass over its
   /// base value), plunge spring omega: the histories z(t) and z''(t).
   template <class Real>
@@ -147,16 +97,6 @@ const char* name_of(input x) {
   return x == input::gust_amplitude ? "gust amplitude" : x == input::mass ? "mass" : "spring frequency";
 }
 
-
-/// Largest |a - b| over a history, relative to the largest |b|.
-double relative_gap(const std::vector<double>& a, const std::vector<double>& b) {
-  double gap = 0.0, big = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    gap = std::max(gap, std::fabs(a[k] - b[k]));
-    big = std::max(big, std::fabs(b[k]));
-  }
-  return gap / big;
-}
 
 std::size_t peak_index(const std::vector<double>& v) {
   std::size_t k = 0;

@@ -96,6 +96,19 @@ inline std::string case_error_of(const std::string& text) {
   return "";
 }
 
+/// \brief A modes file of one chordwise bending mode of an airfoil, dy = (x - 0.25)^2 on
+/// nine nodes of its chord line (grid units), `hz` Hz and generalised mass `kg` per unit
+/// displacement (both written to round-trip).
+inline std::string camber_modes(double hz, double kg) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "squall-modes 1\nunits grid\nnormalisation generalised-mass\nnodes 9\n";
+  for (int i = 0; i <= 8; ++i) s << i / 8.0 << " 0 0\n";
+  s << "mode 1 frequency_hz " << hz << " generalised_mass " << kg << "\n";
+  for (int i = 0; i <= 8; ++i) s << "0 " << (i / 8.0 - 0.25) * (i / 8.0 - 0.25) << " 0\n";
+  return s.str();
+}
+
 /// \brief Removes this process's scratch folders at exit.
 struct scratch_cleanup {
   ~scratch_cleanup() {

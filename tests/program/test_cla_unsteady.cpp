@@ -1,4 +1,4 @@
-// squall cla --wrt gust_amplitude | mass | pitch_frequency on an unsteady case (run_cla_unsteady.hpp): the
+// squall cla --wrt gust_amplitude | mass | pitch_frequency | mode_frequency:N on an unsteady case (run_cla_unsteady.hpp): the
 // complex-step derivative of dn(t) through the direct coupling against a central
 // difference of two `squall run` histories with the input moved by +-1e-5 relative (1e-3
 // for the pitch frequency, see below; the same steps and subiterations, so both
@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -138,6 +139,134 @@ TEST_CASE("cla --wrt gust_amplitude, mass, pitch_frequency: d dn(t) / dX by comp
   r = cli({"cla", (dir / "gust_amplitude.toml").string(), "--wrt", "pitch_frequency", "--out", (dir / "x3").string()});
   CHECK(r.status == 2);
   CHECK(r.err.find("expected dof = \"plunge-pitch\"") != std::string::npos);
+}
+
+TEST_CASE("cla --wrt mode_frequency:N and gust_amplitude on a modal case: d dn(t), d q(t) = central difference") {
+  // the free plunge with one elastic camber mode of a modes file (10 Hz: reduced
+  // frequency 0.41; 5 kg per unit deflection: C = 1.7e-2), the frequency moved in the
+  // file for the real runs. The frequency's difference is round-off bound below a
+  // relative step of 1e-4 (d dn / df ~ 1e-4 per Hz against dn ~ 0.08), measured on this
+  // grid at alpha 1 deg: 1.3e-7 (step 1e-5), 1.5e-8 (1e-4), 1.8e-7 (1e-3, truncation)
+  const scratch_cleanup cleanup;
+  const auto dir = scratch_dir("cla-modal");
+  constexpr double hz = 10.0, kg = 5.0;
+  const std::string dyn = "dof = \"modal\"\nmodes = \"wing.modes\"\n";
+  struct input {
+    const char* wrt;   ///< the --wrt value
+    const char* name;  ///< its name in sensitivity.csv's columns
+    double base;
+    double step;  ///< relative finite-difference step
+  };
+  for (const input x : {input{"mode_frequency:1", "mode_frequency", hz, 1e-4},
+                        input{"gust_amplitude", "gust_amplitude", w0, 1e-5}}) {
+    const std::string nm = x.name;
+    CAPTURE(nm);
+    const double dx = x.step * x.base;
+    const bool freq = nm == "mode_frequency";
+    for (const auto& [tag, delta] : {std::pair<std::string, double>{"", 0.0}, {"_hi", dx}, {"_lo", -dx}}) {
+      const auto sub = dir / (nm + tag);
+      std::filesystem::create_directories(sub);
+      write_text(sub / "wing.modes", camber_modes(hz + (freq ? delta : 0.0), kg));
+      write_text(sub / "case.toml", gust_case(w0 + (freq ? 0.0 : delta), mass, "direct", dyn));
+    }
+    const auto cs_dir = dir / (nm + "_cs");
+    auto r = cli({"cla", (dir / nm / "case.toml").string(), "--wrt", x.wrt, "--out", cs_dir.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    for (const char* tag : {"_hi", "_lo"}) {
+      r = cli({"run", (dir / (nm + tag) / "case.toml").string(), "--out", (dir / (nm + tag) / "out").string()});
+      REQUIRE(r.status == 0);
+    }
+    const std::string sens = read_text(cs_dir / "sensitivity.csv");
+    const std::string hi = read_text(dir / (nm + "_hi") / "out" / "history.csv");
+    const std::string lo = read_text(dir / (nm + "_lo") / "out" / "history.csv");
+    double worst = 0.0;
+    for (const std::string q : {"dn", "q2"}) {  // q2: the elastic mode (q1 is the plunge)
+      const auto d_cs = column(sens, "d" + q + "_d" + nm), v = column(sens, q);
+      const auto h = column(hi, q), l = column(lo, q);
+      REQUIRE(d_cs.size() == h.size());
+      double gap = 0.0, big = 0.0, mid = 0.0, top = 0.0;
+      for (std::size_t k = 0; k < h.size(); ++k) {
+        gap = std::max(gap, std::fabs(d_cs[k] - (h[k] - l[k]) / (2.0 * dx)));
+        big = std::max(big, std::fabs(d_cs[k]));
+        mid = std::max(mid, std::fabs(v[k] - 0.5 * (h[k] + l[k])));
+        top = std::max(top, std::fabs(v[k]));
+      }
+      MESSAGE(nm << ": d " << q << " / dX complex step vs central difference " << gap / big << " relative (largest "
+                 << big << "); real part vs the runs' mean " << mid / top);
+      CHECK(big > 0.0);
+      CHECK(mid < 1e-8 * top);
+      worst = std::max(worst, gap / big);
+    }
+    CHECK(worst < 1e-6);
+    const std::string s = read_text(cs_dir / "summary.json");
+    CHECK(json_field(s, "elastic_modes") == 1.0);
+    if (freq) {
+      CHECK(json_field(s, "mode") == 1.0);
+      CHECK(json_field(s, "mode_frequency_hz") == doctest::Approx(hz).epsilon(1e-12));
+    }
+    const auto dn_h = column(hi, "dn"), dn_l = column(lo, "dn");
+    std::size_t kp = 0;
+    for (std::size_t k = 0; k < dn_h.size(); ++k)
+      if (dn_h[k] + dn_l[k] > dn_h[kp] + dn_l[kp]) kp = k;
+    const double fd = (dn_h[kp] - dn_l[kp]) / (2.0 * dx), peak_d = json_field(s, "dn_peak_deriv");
+    MESSAGE(nm << ": dn_peak_deriv " << peak_d << ", FD at its step " << fd);
+    CHECK(std::fabs(peak_d - fd) < 1e-6 * std::fabs(fd));
+  }
+  // bad inputs: no mode, a mode out of range, a mode number on an input without modes,
+  // the frequency of a case without elastic modes
+  const auto modal = (dir / "mode_frequency" / "case.toml").string();
+  auto bad = [&](const std::string& toml, const std::string& wrt, const std::string& expected) {
+    CAPTURE(wrt);
+    const auto r = cli({"cla", toml, "--wrt", wrt, "--out", (dir / "bad").string(), "--force"});
+    CHECK(r.status == 2);
+    CHECK_MESSAGE(r.err.find(expected) != std::string::npos, r.err);
+  };
+  bad(modal, "mode_frequency", "--wrt mode_frequency: expected mode_frequency:N, N the elastic mode");
+  bad(modal, "mode_frequency:0", "expected mode_frequency:N");
+  bad(modal, "mode_frequency:x", "expected mode_frequency:N");
+  bad(modal, "mode_frequency:2", "--wrt mode_frequency:2: the case has 1 elastic mode (expected mode_frequency:1 .. "
+                                 "mode_frequency:1)");
+  bad(modal, "mass:1", "--wrt mass:1: mass takes no mode number");
+  write_text(dir / "plunge.toml", gust_case(w0, mass));
+  bad((dir / "plunge.toml").string(), "mode_frequency:1", "needs elastic modes: expected dof = \"modal\"");
+
+  // a tabulated gust (the 1 - cos of gust_case, sampled every 0.05 chords) runs in
+  // complex too: d dn / d mass against the central difference; it has no amplitude
+  std::ostringstream table;
+  table.precision(17);
+  table << "s,w\n";
+  for (int i = 0; i <= 20; ++i) table << 0.05 * i << "," << 0.5 * w0 * (1.0 - std::cos(2.0 * M_PI * 0.05 * i)) << "\n";
+  write_text(dir / "gust.csv", table.str());
+  auto tabulated = [&](double m) {
+    std::string c = gust_case(w0, m);
+    const std::string from = "type = \"one-minus-cosine\"\namplitude = " + num(w0) + "\ngradient_lengths = 1.0\n";
+    REQUIRE(c.find(from) != std::string::npos);
+    return c.replace(c.find(from), from.size(), "type = \"tabulated\"\nfile = \"gust.csv\"\n");
+  };
+  const double dm = 1e-5 * mass;
+  write_text(dir / "tab.toml", tabulated(mass));
+  write_text(dir / "tab_hi.toml", tabulated(mass + dm));
+  write_text(dir / "tab_lo.toml", tabulated(mass - dm));
+  auto r = cli({"cla", (dir / "tab.toml").string(), "--wrt", "mass", "--out", (dir / "tab_cs").string()});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(cli({"run", (dir / "tab_hi.toml").string(), "--out", (dir / "tab_hi").string()}).status == 0);
+  REQUIRE(cli({"run", (dir / "tab_lo.toml").string(), "--out", (dir / "tab_lo").string()}).status == 0);
+  const auto d_cs = column(read_text(dir / "tab_cs" / "sensitivity.csv"), "ddn_dmass");
+  const auto hi = column(read_text(dir / "tab_hi" / "history.csv"), "dn");
+  const auto lo = column(read_text(dir / "tab_lo" / "history.csv"), "dn");
+  REQUIRE(d_cs.size() == hi.size());
+  double gap = 0.0, big = 0.0;
+  for (std::size_t k = 0; k < hi.size(); ++k) {
+    gap = std::max(gap, std::fabs(d_cs[k] - (hi[k] - lo[k]) / (2.0 * dm)));
+    big = std::max(big, std::fabs(d_cs[k]));
+  }
+  MESSAGE("tabulated gust: d dn / d mass complex step vs central difference " << gap / big << " relative (largest "
+                                                                             << big << ")");
+  CHECK(big > 0.0);
+  CHECK(gap < 1e-6 * big);
+  bad((dir / "tab.toml").string(), "gust_amplitude", "a tabulated gust has no amplitude");
 }
 
 TEST_CASE("quasi-steady without cl_alpha: the lift slope is squall cla's complex-step CLalpha") {

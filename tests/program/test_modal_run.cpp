@@ -39,17 +39,6 @@ std::string modal_case(int steps, int every, const std::string& dynamics) {
   return s.str();
 }
 
-/// A chordwise bending mode of the airfoil, dy = (x - 0.25)^2 on nine nodes of its chord
-/// line (grid units), `hz` Hz and generalised mass `kg` per unit displacement.
-std::string camber_modes(double hz, double kg) {
-  std::ostringstream s;
-  s << "squall-modes 1\nunits grid\nnormalisation generalised-mass\nnodes 9\n";
-  for (int i = 0; i <= 8; ++i) s << i / 8.0 << " 0 0\n";
-  s << "mode 1 frequency_hz " << hz << " generalised_mass " << kg << "\n";
-  for (int i = 0; i <= 8; ++i) s << "0 " << (i / 8.0 - 0.25) * (i / 8.0 - 0.25) << " 0\n";
-  return s.str();
-}
-
 }  // namespace
 
 TEST_CASE("modal run: a heavy, stiff wing flies as the rigid airplane and vibrates at its own frequency") {

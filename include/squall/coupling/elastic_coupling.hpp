@@ -29,28 +29,41 @@
 
 namespace squall {
 
-/// \brief One mode of the elastic coupling (reference units, see the file comment).
-template <int Dim>
+/// \brief One mode of the elastic coupling (reference units, see the file comment). T
+/// is the scalar of the constants (std::complex<double> for a complex step in the
+/// frequency, say); the shape is real (a function of the undisplaced grid).
+template <int Dim, class T = double>
 struct elastic_mode {
   mode_shape<Dim> shape;  ///< u_i(x_ref): reference lengths per unit q_i, x_ref in grid units
-  double C = 0.0;         ///< rho S c / (2 M_i)
-  double omega = 0.0;     ///< reduced circular frequency omega_i c / V_inf
-  double zeta = 0.0;      ///< structural damping ratio
-  double q0 = 0.0;        ///< initial q_i (free responses)
-  double qdot0 = 0.0;     ///< initial q_i'
+  T C{0.0};               ///< rho S c / (2 M_i)
+  T omega{0.0};           ///< reduced circular frequency omega_i c / V_inf
+  T zeta{0.0};            ///< structural damping ratio
+  T q0{0.0};              ///< initial q_i (free responses)
+  T qdot0{0.0};           ///< initial q_i'
 };
 
+/// \brief Modes in another scalar: complex copies of double modes (zero imaginary
+/// parts), in which a constant then takes the complex step.
+template <class T, int Dim, class U>
+std::vector<elastic_mode<Dim, T>> modes_cast(const std::vector<elastic_mode<Dim, U>>& modes) {
+  std::vector<elastic_mode<Dim, T>> out;
+  for (const auto& m : modes) out.push_back({m.shape, T(m.C), T(m.omega), T(m.zeta), T(m.q0), T(m.qdot0)});
+  return out;
+}
+
 /// \brief The generalised force coefficients Cq_i = sum df . u_i(x_ref) / (q_inf S) of
-/// the flow's present state (refresh: recompute the primitive variables first).
+/// the flow's present state (refresh: recompute the primitive variables first), in the
+/// flow's scalar (the shapes are real, evaluated at Re x_ref).
 template <int Dim, class Flow, class Shapes>
-std::vector<double> generalised_force_coefficients(Flow& flow, const Shapes& shapes, const reference_values<Dim>& ref,
-                                                   bool refresh = true) {
-  std::vector<double> f(shapes.size(), 0.0);
+auto generalised_force_coefficients(Flow& flow, const Shapes& shapes, const reference_values<Dim>& ref,
+                                    bool refresh = true) {
+  using R = typename Flow::real_type;
+  std::vector<R> f(shapes.size(), R(0.0));
   flow.each_wall_face_force(
-      [&](const svec<double, Dim>& x, const vec<double, Dim>& df) {
+      [&](const svec<R, Dim>& x, const vec<R, Dim>& df) {
         for (std::size_t i = 0; i < shapes.size(); ++i) {
-          const auto u = shapes[i](x);
-          double w = 0.0;
+          const auto u = shapes[i](real_point<Dim>(x));
+          R w(0.0);
           for (int c = 0; c < Dim; ++c) w += df[c] * u[c];
           f[i] += w;
         }
@@ -60,16 +73,30 @@ std::vector<double> generalised_force_coefficients(Flow& flow, const Shapes& sha
   return f;
 }
 
-/// \brief The flow and n deforming modes advanced together.
-template <int Dim>
+/// \brief Eq. 5's coefficients of a mode line q'' + 2 zeta w q' + w^2 q = C (coefficient
+/// - c0): stiffness w^2, damping 2 zeta w, mass 1 / C (q'' = F / M); `who` names the
+/// coupling in the error for C <= 0.
+template <class T>
+void add_mode_line(dynamics::modal_parameters<T>& m, const T& C, const T& omega, const T& zeta, const char* who) {
+  if (!(real_part(C) > 0.0)) throw std::invalid_argument(std::string(who) + ": every mode needs C > 0");
+  m.stiffness.push_back(omega * omega);
+  m.damping.push_back(T(2.0) * zeta * omega);
+  m.mass.push_back(T(1.0) / C);
+}
+
+/// \brief The flow and n deforming modes advanced together; the scalar of the state, the
+/// forces and the constants is the flow's (complex-step sensitivities, issue 8).
+template <int Dim, class Flow = euler_solver<Dim>>
 class direct_modal_coupling {
  public:
-  using stepper_type = dynamics::eq6_stepper<double, dynamics::dynamic_modes>;
-  using state_type = stepper_type::state_type;
+  using real_type = typename Flow::real_type;
+  using mode_type = elastic_mode<Dim, real_type>;
+  using stepper_type = dynamics::eq6_stepper<real_type, dynamics::dynamic_modes>;
+  using state_type = typename stepper_type::state_type;
 
   /// \brief Couple `flow` (converged at cruise, its grid not yet moved) with `modes`;
   /// the grid deforms within `decay_radius` grid units of the wall.
-  direct_modal_coupling(euler_solver<Dim>& flow, std::vector<elastic_mode<Dim>> modes, reference_values<Dim> ref,
+  direct_modal_coupling(Flow& flow, std::vector<mode_type> modes, reference_values<Dim> ref,
                         double decay_radius, double phi = 0.5)
       : m_flow(flow), m_ref(ref), m_modes(std::move(modes)), m_stepper(params(m_modes), phi),
         m_state(std::make_shared<state_type>(state_type::zero(m_modes.size()))) {
@@ -96,7 +123,7 @@ class direct_modal_coupling {
     guard([&] { m_flow.begin_step(dt * m_ref.length, phi); });
     m_stepper.begin_step(*m_state, dt);
     double res = 0.0;
-    std::vector<double> force(m_modes.size());
+    std::vector<real_type> force(m_modes.size());
     for (int p = 0; p < subiterations; ++p) {
       res = m_flow.subiterate();
       m_coeff = m_flow.forces(m_ref);
@@ -113,9 +140,9 @@ class direct_modal_coupling {
   std::size_t size() const { return m_modes.size(); }
   const state_type& state() const { return *m_state; }  ///< q_i, q_i'
   /// \brief Cq_i of the last subiteration, and of the cruise state.
-  const std::vector<double>& generalised_forces() const { return m_cq; }
-  const std::vector<double>& generalised_forces_cruise() const { return m_cq0; }
-  const force_coefficients<double>& coefficients() const { return m_coeff; }
+  const std::vector<real_type>& generalised_forces() const { return m_cq; }
+  const std::vector<real_type>& generalised_forces_cruise() const { return m_cq0; }
+  const force_coefficients<real_type>& coefficients() const { return m_coeff; }
   double time() const { return m_flow.time() / m_ref.length; }  ///< reference units
 
  private:
@@ -131,25 +158,20 @@ class direct_modal_coupling {
     }
   }
 
-  static dynamics::modal_parameters<double> params(const std::vector<elastic_mode<Dim>>& modes) {
-    dynamics::modal_parameters<double> m;
-    for (const auto& d : modes) {
-      if (!(d.C > 0.0)) throw std::invalid_argument("direct_modal_coupling: every mode needs C > 0");
-      m.stiffness.push_back(d.omega * d.omega);
-      m.damping.push_back(2.0 * d.zeta * d.omega);
-      m.mass.push_back(1.0 / d.C);
-    }
+  static dynamics::modal_parameters<real_type> params(const std::vector<mode_type>& modes) {
+    dynamics::modal_parameters<real_type> m;
+    for (const auto& d : modes) add_mode_line(m, d.C, d.omega, d.zeta, "direct_modal_coupling");
     return m;
   }
 
-  euler_solver<Dim>& m_flow;
+  Flow& m_flow;
   reference_values<Dim> m_ref;
-  std::vector<elastic_mode<Dim>> m_modes;
+  std::vector<mode_type> m_modes;
   std::vector<mode_shape<Dim>> m_shapes;
   stepper_type m_stepper;
   std::shared_ptr<state_type> m_state;
-  std::vector<double> m_cq0, m_cq;
-  force_coefficients<double> m_coeff{};
+  std::vector<real_type> m_cq0, m_cq;
+  force_coefficients<real_type> m_coeff{};
 };
 
 }  // namespace squall

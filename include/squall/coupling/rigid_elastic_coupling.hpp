@@ -32,21 +32,26 @@
 
 namespace squall {
 
-/// \brief The flow, the rigid airplane and n elastic modes advanced together.
-template <int Dim>
+/// \brief The flow, the rigid airplane and n elastic modes advanced together; the scalar
+/// of the state, the forces and the constants is the flow's (std::complex<double> for a
+/// complex step in a constant: Im / h of every output is its derivative, issue 8).
+template <int Dim, class Flow = euler_solver<Dim>>
 class direct_rigid_elastic_coupling {
  public:
-  using stepper_type = dynamics::eq6_stepper<double, dynamics::dynamic_modes>;
-  using state_type = stepper_type::state_type;
+  using real_type = typename Flow::real_type;
+  using section_type = basic_rigid_section_parameters<real_type>;
+  using mode_type = elastic_mode<Dim, real_type>;
+  using coefficients_type = force_coefficients<real_type>;
+  using stepper_type = dynamics::eq6_stepper<real_type, dynamics::dynamic_modes>;
+  using state_type = typename stepper_type::state_type;
 
   /// \brief Couple `flow` (converged at cruise) with the section `p` and `modes`; the
   /// grid deforms within `decay_radius` grid units of the wall.
-  direct_rigid_elastic_coupling(euler_solver<Dim>& flow, const rigid_section_parameters& p,
-                                std::vector<elastic_mode<Dim>> modes, reference_values<Dim> ref, double decay_radius,
+  direct_rigid_elastic_coupling(Flow& flow, const section_type& p, std::vector<mode_type> modes, reference_values<Dim> ref, double decay_radius,
                                 double phi = 0.5)
       : m_flow(flow), m_ref(ref), m_p(p), m_modes(std::move(modes)), m_stepper(params(p, m_modes), phi),
         m_state(std::make_shared<state_type>(state_type::zero(p.size() + m_modes.size()))) {
-    if (!(p.plunge.C > 0.0) || (p.pitch && !(p.pitch->C > 0.0)))
+    if (!(real_part(p.plunge.C) > 0.0) || (p.pitch && !(real_part(p.pitch->C) > 0.0)))
       throw std::invalid_argument("direct_rigid_elastic_coupling: the constants C1 (and C3) must be > 0");
     for (const auto& m : m_modes) {
       if (!m.shape) throw std::invalid_argument("direct_rigid_elastic_coupling: a mode has no shape");
@@ -63,7 +68,7 @@ class direct_rigid_elastic_coupling {
       m_state->q[r + i] = m_modes[i].q0;
       m_state->qdot[r + i] = m_modes[i].qdot0;
     }
-    m_force.assign(size(), 0.0);
+    m_force.assign(size(), real_type(0.0));
     if (!(decay_radius > 0.0)) throw std::invalid_argument("direct_rigid_elastic_coupling: the decay radius must be > 0");
     m_decay = decay_radius;
     if (!m_modes.empty()) {  // without elastic modes: direct_rigid_coupling's arithmetic, untouched
@@ -102,32 +107,33 @@ class direct_rigid_elastic_coupling {
   std::size_t n_rigid() const { return m_p.size(); }
   std::size_t n_elastic() const { return m_modes.size(); }
   const state_type& state() const { return *m_state; }
-  double z() const { return m_state->q[0]; }        ///< plunge, reference lengths, up
-  double zdot() const { return m_state->qdot[0]; }  ///< plunge velocity / V_inf
+  real_type z() const { return m_state->q[0]; }        ///< plunge, reference lengths, up
+  real_type zdot() const { return m_state->qdot[0]; }  ///< plunge velocity / V_inf
   /// \brief Plunge acceleration in V_inf^2 / c (free plunge: C1 (CL - CL0)).
-  double zddot() const {
+  real_type zddot() const {
     const auto& d = m_p.plunge;
-    return d.C * (m_coeff.CL - d.c0) - 2.0 * d.zeta * d.omega * m_state->qdot[0] - d.omega * d.omega * m_state->q[0];
+    return d.C * (m_coeff.CL - d.c0) - real_type(2.0) * d.zeta * d.omega * m_state->qdot[0] -
+           d.omega * d.omega * m_state->q[0];
   }
-  double theta() const { return m_p.pitch ? m_state->q[1] : 0.0; }
-  double theta_dot() const { return m_p.pitch ? m_state->qdot[1] : 0.0; }
+  real_type theta() const { return m_p.pitch ? m_state->q[1] : real_type(0.0); }
+  real_type theta_dot() const { return m_p.pitch ? m_state->qdot[1] : real_type(0.0); }
   /// \brief Elastic mode i (0-based): q_i* and its rate.
-  double q(std::size_t i) const { return m_state->q[n_rigid() + i]; }
-  double qdot(std::size_t i) const { return m_state->qdot[n_rigid() + i]; }
+  real_type q(std::size_t i) const { return m_state->q[n_rigid() + i]; }
+  real_type qdot(std::size_t i) const { return m_state->qdot[n_rigid() + i]; }
   double time() const { return m_flow.time() / m_ref.length; }
-  const force_coefficients<double>& coefficients() const { return m_coeff; }
-  const std::vector<double>& generalised_forces() const { return m_cq; }
-  const std::vector<double>& generalised_forces_cruise() const { return m_cq0; }
+  const coefficients_type& coefficients() const { return m_coeff; }
+  const std::vector<real_type>& generalised_forces() const { return m_cq; }
+  const std::vector<real_type>& generalised_forces_cruise() const { return m_cq0; }
   /// \brief The node motion the flow is given (it reads the live state): positions and
   /// the grid velocities of the face rates, for checks against each other and the GCL.
-  node_motion<Dim> grid_motion() const { return motion(); }
+  node_motion<Dim, real_type> grid_motion() const { return motion(); }
 
   // ---- checkpoint support (coupling/checkpoint_state.hpp: save/restore_plunge_state) --
   const stepper_type& stepper() const { return m_stepper; }
   /// \brief Continue from a checkpoint between two steps (restore the flow first); the
   /// cruise Cq_i0 are recomputed from the flow's cruise state at construction.
   void restore(const state_type& s, const state_type& s_n, const state_type& s_nm1, std::size_t steps, double dt,
-               const force_coefficients<double>& c) {
+               const coefficients_type& c) {
     *m_state = s;
     m_stepper.restore(s_n, s_nm1, steps, dt);
     m_coeff = c;
@@ -135,7 +141,7 @@ class direct_rigid_elastic_coupling {
   }
   /// \brief The cruise generalised forces Cq_i0 of the run being continued (a restart
   /// builds the coupling on a flow that is not at cruise); one per elastic mode.
-  void restore_cruise_forces(const std::vector<double>& cq0) {
+  void restore_cruise_forces(const std::vector<real_type>& cq0) {
     if (cq0.size() != m_modes.size())
       throw std::invalid_argument("direct_rigid_elastic_coupling: " + std::to_string(cq0.size()) +
                                   " cruise forces for " + std::to_string(m_modes.size()) + " elastic modes");
@@ -143,46 +149,43 @@ class direct_rigid_elastic_coupling {
   }
 
  private:
-  node_motion<Dim> motion() const {
-    svec<double, Dim> up;
+  node_motion<Dim, real_type> motion() const {
+    using T = real_type;
+    using point = svec<T, Dim>;
+    // the lift direction as the flow has it (a complex alpha's step moves it too)
+    point up;
     const auto e = m_flow.free_stream().lift_direction();
-    for (int c = 0; c < Dim; ++c) up[c] = to_double(e[c]);
+    for (int c = 0; c < Dim; ++c) up[c] = T(e[c]);
     const auto st = std::static_pointer_cast<const state_type>(m_state);
     const auto shapes = std::make_shared<const std::vector<mode_shape<Dim>>>(m_shapes);
     const auto dist = m_distance;
-    const double L = m_ref.length, R = m_decay;
+    const T L(m_ref.length);
+    const double R = m_decay;
     const std::size_t r = n_rigid();
     const bool pitch = m_p.pitch.has_value();
-    const svec<double, Dim> centre = m_ref.moment_centre;
+    const point centre = broadcast<T>(m_ref.moment_centre);
     // sum_i a_i u_i(x0) f(dist / R), a = q or qdot of the elastic modes
-    auto elastic = [st, shapes, dist, R, r](const svec<double, Dim>& x0, bool rates) {
-      svec<double, Dim> u{};
-      if (shapes->empty()) return u;
-      const double f = modal_decay((*dist)(x0) / R);
-      if (f == 0.0) return u;
-      for (std::size_t i = 0; i < shapes->size(); ++i) {
-        const double a = rates ? st->qdot[r + i] : st->q[r + i];
-        if (a != 0.0) u += a * (*shapes)[i](x0);
-      }
-      return f * u;
+    auto elastic = [st, shapes, dist, R, r](const point& x0, bool rates) {
+      if (shapes->empty()) return point{};
+      return modal_sum<Dim, T>(rates ? st->qdot : st->q, r, *shapes, *dist, R, real_point<Dim>(x0));
     };
-    auto position = [st, up, L, pitch, centre, elastic](const svec<double, Dim>& x0, double) {
-      svec<double, Dim> x = x0 + L * elastic(x0, false);
-      if (pitch) x = centre + rigid_motion<Dim>::rotate(x - centre, st->q[1]);
+    auto position = [st, up, L, pitch, centre, elastic](const point& x0, double) {
+      point x = x0 + L * elastic(x0, false);
+      if (pitch) x = centre + rigid_motion<Dim, T>::rotate(x - centre, st->q[1]);
       return x + (st->q[0] * L) * up;
     };
-    auto velocity = [st, up, L, pitch, centre, elastic](const svec<double, Dim>& x0, double) {
-      svec<double, Dim> v = elastic(x0, true);
+    auto velocity = [st, up, L, pitch, centre, elastic](const point& x0, double) {
+      point v = elastic(x0, true);
       if (pitch) {
-        rigid_motion<Dim> m;
+        rigid_motion<Dim, T> m;
         m.centre = centre;
         m.angle = [st](double) { return st->q[1]; };
         m.angle_rate = [st, L](double) { return st->qdot[1] / L; };  // per solver time unit
-        v = rigid_motion<Dim>::rotate(v, st->q[1]) + m.velocity(x0 + L * elastic(x0, false), 0.0);
+        v = rigid_motion<Dim, T>::rotate(v, st->q[1]) + m.velocity(x0 + L * elastic(x0, false), 0.0);
       }
       return v + st->qdot[0] * up;
     };
-    return node_motion<Dim>(position, velocity);
+    return node_motion<Dim, T>(position, velocity);
   }
 
   template <class F>
@@ -196,34 +199,26 @@ class direct_rigid_elastic_coupling {
     }
   }
 
-  static dynamics::modal_parameters<double> params(const rigid_section_parameters& p,
-                                                   const std::vector<elastic_mode<Dim>>& modes) {
-    dynamics::modal_parameters<double> m;
-    auto add = [&](double C, double omega, double zeta) {
-      m.stiffness.push_back(omega * omega);
-      m.damping.push_back(2.0 * zeta * omega);
-      m.mass.push_back(1.0 / C);
-    };
-    add(p.plunge.C, p.plunge.omega, p.plunge.zeta);
-    if (p.pitch) add(p.pitch->C, p.pitch->omega, p.pitch->zeta);
-    for (const auto& d : modes) {
-      if (!(d.C > 0.0)) throw std::invalid_argument("direct_rigid_elastic_coupling: every mode needs C > 0");
-      add(d.C, d.omega, d.zeta);
-    }
+  static dynamics::modal_parameters<real_type> params(const section_type& p, const std::vector<mode_type>& modes) {
+    dynamics::modal_parameters<real_type> m;
+    const char* who = "direct_rigid_elastic_coupling";
+    add_mode_line(m, p.plunge.C, p.plunge.omega, p.plunge.zeta, who);
+    if (p.pitch) add_mode_line(m, p.pitch->C, p.pitch->omega, p.pitch->zeta, who);
+    for (const auto& d : modes) add_mode_line(m, d.C, d.omega, d.zeta, who);
     return m;
   }
 
-  euler_solver<Dim>& m_flow;
+  Flow& m_flow;
   reference_values<Dim> m_ref;
-  rigid_section_parameters m_p;
-  std::vector<elastic_mode<Dim>> m_modes;
+  section_type m_p;
+  std::vector<mode_type> m_modes;
   std::vector<mode_shape<Dim>> m_shapes;
   stepper_type m_stepper;
   std::shared_ptr<state_type> m_state;
   std::shared_ptr<const wall_distance<Dim>> m_distance;
   double m_decay = 1.0;
-  std::vector<double> m_force, m_cq0, m_cq;
-  force_coefficients<double> m_coeff{};
+  std::vector<real_type> m_force, m_cq0, m_cq;
+  coefficients_type m_coeff{};
 };
 
 }  // namespace squall

@@ -22,9 +22,11 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
+#include "squall/core/scalar.hpp"
 #include "squall/core/small_vector.hpp"
 #include "squall/mesh/block.hpp"
 #include "squall/mesh/grid_motion.hpp"
@@ -41,12 +43,29 @@ using mode_shape = std::function<svec<double, Dim>(const svec<double, Dim>&)>;
 /// \brief The decay f(s) = 1 - 3 s^2 + 2 s^3 on [0, 1], 0 beyond.
 inline double modal_decay(double s) { return s >= 1.0 ? 0.0 : 1.0 - s * s * (3.0 - 2.0 * s); }
 
+/// \brief A reference point's real part: mode shapes and the wall distance are real
+/// functions of the undisplaced grid (a complex-step run's undisplaced nodes carry no
+/// imaginary part; the step rides on the modal state).
+template <int Dim, class T>
+svec<double, Dim> real_point(const svec<T, Dim>& x) {
+  if constexpr (std::is_same_v<T, double>) {
+    return x;
+  } else {
+    svec<double, Dim> r;
+    for (int c = 0; c < Dim; ++c) r[c] = real_part(x[c]);
+    return r;
+  }
+}
+
 /// \brief Distance from the wall nodes of the undisplaced grid (brute force, cached per
 /// point: the solver asks for the same nodes and face centres at every update).
 template <int Dim>
 class wall_distance {
  public:
-  wall_distance(const std::vector<block<Dim>>& blocks, const std::vector<bc_patch>& patches) {
+  /// \brief The wall nodes of `blocks` (their real parts: a complex-step run's
+  /// undisplaced grid is real).
+  template <class Real>
+  wall_distance(const std::vector<block<Dim, Real>>& blocks, const std::vector<bc_patch>& patches) {
     for (const auto& p : patches) {
       if (p.type != bc_type::wall) continue;
       const auto& B = blocks.at(std::size_t(p.block));
@@ -57,7 +76,7 @@ class wall_distance {
             auto n = fc;
             n[t[0]] += a;
             n[t[1]] += b;
-            m_points.push_back(B.node(n[0], n[1], n[2]));
+            m_points.push_back(real_point<Dim>(B.node(n[0], n[1], n[2])));
           }
       });
     }
@@ -101,26 +120,37 @@ class wall_distance {
   mutable std::mutex m_lock;
 };
 
+/// \brief sum_i a_i u_i(x0) f(dist / R) in the scalar T of the modal state, a_i the
+/// entries first .. first + n of `a` (q or q'); T = double is the plain sum.
+template <int Dim, class T, class Coordinates>
+svec<T, Dim> modal_sum(const Coordinates& a, std::size_t first, const std::vector<mode_shape<Dim>>& shapes,
+                       const wall_distance<Dim>& distance, double decay_radius, const svec<double, Dim>& x0) {
+  svec<T, Dim> u{};
+  const double f = modal_decay(distance(x0) / decay_radius);
+  if (f == 0.0) return u;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const T& ai = a[first + i];
+    if (ai != T(0.0)) u += ai * broadcast<T>(shapes[i](x0));
+  }
+  return T(f) * u;
+}
+
 /// \brief The node motion of modal coordinates q(t), q'(t) read from `state` (shared with
 /// the integrator): dx = L f(d / R) sum q_i u_i, velocity f(d / R) sum q_i' u_i.
-/// State is any type with q and qdot indexable by mode.
+/// State is any type with q and qdot indexable by mode; the motion's scalar is theirs
+/// (std::complex<double> for a complex-step run).
 template <int Dim, class State>
-node_motion<Dim> modal_motion(std::shared_ptr<const State> state, std::vector<mode_shape<Dim>> modes,
-                              std::shared_ptr<const wall_distance<Dim>> distance, double decay_radius, double L) {
+auto modal_motion(std::shared_ptr<const State> state, std::vector<mode_shape<Dim>> modes,
+                  std::shared_ptr<const wall_distance<Dim>> distance, double decay_radius, double L) {
+  using T = std::remove_cvref_t<decltype(state->q[0])>;
+  using point = svec<T, Dim>;
   if (!(decay_radius > 0.0)) throw std::invalid_argument("modal_motion: the decay radius must be > 0");
   auto shapes = std::make_shared<const std::vector<mode_shape<Dim>>>(std::move(modes));
-  auto sum = [state, shapes, distance, decay_radius](const svec<double, Dim>& x, bool rates) {
-    svec<double, Dim> u{};
-    const double f = modal_decay((*distance)(x) / decay_radius);
-    if (f == 0.0) return u;
-    for (std::size_t i = 0; i < shapes->size(); ++i) {
-      const double a = rates ? state->qdot[i] : state->q[i];
-      if (a != 0.0) u += a * (*shapes)[i](x);
-    }
-    return f * u;
+  auto sum = [state, shapes, distance, decay_radius](const point& x, bool rates) {
+    return modal_sum<Dim, T>(rates ? state->qdot : state->q, 0, *shapes, *distance, decay_radius, real_point<Dim>(x));
   };
-  return node_motion<Dim>([sum, L](const svec<double, Dim>& x, double) { return x + L * sum(x, false); },
-                          [sum](const svec<double, Dim>& x, double) { return sum(x, true); });
+  return node_motion<Dim, T>([sum, L](const point& x, double) { return x + T(L) * sum(x, false); },
+                             [sum](const point& x, double) { return sum(x, true); });
 }
 
 }  // namespace squall
