@@ -198,7 +198,7 @@ TEST_CASE("cla --wrt mode_frequency:N and gust_amplitude on a modal case: d dn(t
       CHECK(mid < 1e-8 * top);
       worst = std::max(worst, gap / big);
     }
-    CHECK(worst < 1e-6);
+    CHECK(worst < 2e-7);  // measured 3.5e-8 (mode_frequency, step 1e-4), 1.1e-9 (gust_amplitude, 1e-5)
     const std::string s = read_text(cs_dir / "summary.json");
     CHECK(json_field(s, "elastic_modes") == 1.0);
     if (freq) {
