@@ -84,6 +84,15 @@ typename euler_solver<Dim, std::complex<double>>::gust_function complex_case_gus
   return v;
 }
 
+/// \brief Throws usage_error unless --wrt mode_frequency:N names one of the case's n
+/// elastic modes (other inputs: nothing to check).
+inline void check_mode_number(const run_options& opt, std::size_t n) {
+  if (opt.wrt != sensitivity_input::mode_frequency || (opt.mode >= 1 && std::size_t(opt.mode) <= n)) return;
+  throw usage_error("--wrt mode_frequency:" + std::to_string(opt.mode) + ": the case has " + std::to_string(n) +
+                    " elastic mode" + (n == 1 ? "" : "s") + " (expected mode_frequency:1 .. mode_frequency:" +
+                    std::to_string(n) + ")");
+}
+
 /// \brief The complex-step run of an unsteady case (see the file comment).
 template <int Dim>
 int unsteady_sensitivity_run(const case_config& cfg, generated_grid<Dim> grid, const run_options& opt,
@@ -111,6 +120,10 @@ int unsteady_sensitivity_run(const case_config& cfg, generated_grid<Dim> grid, c
     throw input_error(cfg.source, "[gust] type",
                       "squall cla --wrt gust_amplitude: a tabulated gust has no amplitude (its w is the file's); "
                       "expected an analytic gust (harmonic, one-minus-cosine, sharp-edged, design)");
+  if (opt.wrt == sensitivity_input::mode_frequency)  // before the steady start: the modes file's or plate's count
+    check_mode_number(opt, !cfg.dynamics.modes.empty() ? read_modes_file(cfg.dynamics.modes.string()).modes.size()
+                           : cfg.dynamics.plate        ? std::size_t(cfg.dynamics.plate->modes)
+                                                       : 0);
   (void)case_gust_roll<Dim>(cfg);
   if (!cfg.grid.generator.empty()) write_plot3d(opt.out_dir / "grid.xyz", grid.blocks);
   auto solver = make_solver<Dim, C>(cfg, std::move(grid));  // the steady inputs carry no step
@@ -143,10 +156,7 @@ int unsteady_sensitivity_run(const case_config& cfg, generated_grid<Dim> grid, c
   // the elastic modes (dof = "modal"), as squall run builds them
   std::vector<elastic_mode<Dim>> modes;
   if (modal) modes = case_elastic_modes<Dim>(cfg, plane, ref.area, log);
-  if (opt.wrt == sensitivity_input::mode_frequency && (opt.mode < 1 || std::size_t(opt.mode) > modes.size()))
-    throw usage_error("--wrt mode_frequency:" + std::to_string(opt.mode) + ": the case has " +
-                      std::to_string(modes.size()) + " elastic mode" + (modes.size() == 1 ? "" : "s") +
-                      " (expected mode_frequency:1 .. mode_frequency:" + std::to_string(modes.size()) + ")");
+  check_mode_number(opt, modes.size());
   const std::size_t mode = opt.mode > 0 ? std::size_t(opt.mode - 1) : 0;
   const double tu = plane.time_unit_s();  // c / V_inf: w_i = 2 pi f_i c / V_inf
   const double mode_hz = modes.empty() ? 0.0 : modes[mode].omega / (2.0 * M_PI * tu);
