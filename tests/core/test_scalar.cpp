@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "scalar_types.hpp"
+#include "squall/core/simd_access.hpp"
 #include "squall/core/small_vector.hpp"
 
 using namespace squall;
@@ -50,5 +51,43 @@ TEST_CASE("batch kernels decide lane by lane") {
     CHECK(lane(a, l) == std::fabs(in[l]));
     CHECK(lane(s, l) == (in[l] < 0 ? -1.0 : 1.0));
     CHECK(lane(m, l) == std::max(in[l], 0.0));
+  }
+}
+
+TEST_CASE("complex batches agree with std::complex lane by lane (complex-step kernels in batches)") {
+  using C = std::complex<double>;
+  using BC = squall::simd_t<C>;
+  static_assert(scalar<BC> && lanes_v<BC> == lanes_v<xsimd::batch<double>> && is_batch_v<BC>);
+  constexpr std::size_t L = lanes_v<BC>;
+  // real parts of both signs and zero, imaginary parts of a complex step and of order 1
+  C in[L], in2[L], out[L];
+  for (std::size_t l = 0; l < L; ++l) {
+    in[l] = C((l % 3 == 0 ? -1.0 : 1.0) * (0.5 + double(l)), l % 2 ? 1e-30 : -0.75 * double(l));
+    in2[l] = C(1.5 - double(l) * 0.4, 2e-30 * double(l));
+  }
+  in[L - 1] = C(0.0, 0.0);
+  const BC x = simd_load<BC>(in), y = simd_load<BC>(in2);
+  simd_store(out, x);  // interleaved storage round trip
+  const auto close = [](const C& a, const C& b) {
+    const double s = std::max(std::abs(b), 1e-300);
+    return std::abs(a.real() - b.real()) <= 1e-15 * s && std::abs(a.imag() - b.imag()) <= 1e-15 * s;
+  };
+  const BC q = x / y + x * y - y, a = squall::abs(x), mx = squall::max(x, y), mn = squall::min(x, y);
+  const BC sq = squall::sqrt(x), sg = squall::sign(x), se = squall::select(squall::less(x, y), x, y);
+  const auto at = [&](const BC& b, std::size_t l) {
+    C o[L];
+    simd_store(o, b);
+    return o[l];
+  };
+  for (std::size_t l = 0; l < L; ++l) {
+    CAPTURE(l);
+    CHECK(out[l] == in[l]);
+    CHECK(close(at(q, l), in[l] / in2[l] + in[l] * in2[l] - in2[l]));
+    CHECK(at(a, l) == squall::abs(in[l]));
+    CHECK(at(mx, l) == squall::max(in[l], in2[l]));
+    CHECK(at(mn, l) == squall::min(in[l], in2[l]));
+    CHECK(close(at(sq, l), std::sqrt(in[l])));
+    CHECK(at(sg, l) == squall::sign(in[l]));
+    CHECK(at(se, l) == squall::select(squall::less(in[l], in2[l]), in[l], in2[l]));
   }
 }

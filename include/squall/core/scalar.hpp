@@ -1,8 +1,10 @@
 #pragma once
 /// \file
-/// \brief The one customisation point for scalar types: double, std::complex<double>
-/// and xsimd::batch<double>. Kernels call only these functions, so one kernel compiles
-/// for ordinary runs, vectorised runs and complex-step derivatives.
+/// \brief The one customisation point for scalar types: double, std::complex<double>,
+/// xsimd::batch<double> and xsimd::batch<std::complex<double>> (lanes of complex values
+/// held as one batch of real parts and one of imaginary parts). Kernels call only these
+/// functions, so one kernel compiles for ordinary runs, vectorised runs and complex-step
+/// derivatives, vectorised or not.
 ///
 /// Complex step (Squire & Trapp 1998; Martins, Sturdza & Alonso 2003): f(x + ih) =
 /// f(x) + ih f'(x) + O(h^2), so every decision (abs, max, min, sign, limiter branches)
@@ -46,6 +48,14 @@ struct scalar_traits<xsimd::batch<double, A>> {
   static constexpr bool is_complex = false;
 };
 
+template <class A>
+struct scalar_traits<xsimd::batch<std::complex<double>, A>> {
+  using value_type = xsimd::batch<std::complex<double>, A>;
+  using mask_type = xsimd::batch_bool<double, A>;  // decisions on the real parts
+  static constexpr std::size_t lanes = xsimd::batch<double, A>::size;
+  static constexpr bool is_complex = true;
+};
+
 /// \brief A scalar squall kernels accept: one with traits and field arithmetic.
 template <class T>
 concept scalar = requires(T a, T b) {
@@ -72,6 +82,11 @@ inline double real_part(const std::complex<double>& x) { return x.real(); }
 template <class A>
 inline xsimd::batch<double, A> real_part(const xsimd::batch<double, A>& x) {
   return x;
+}
+
+template <class A>
+inline xsimd::batch<double, A> real_part(const xsimd::batch<std::complex<double>, A>& x) {
+  return x.real();
 }
 
 /// \brief The value of a storage scalar as a double (real part for complex).
@@ -102,6 +117,14 @@ inline xsimd::batch<double, A> select(const xsimd::batch_bool<double, A>& m,
   return xsimd::select(m, a, b);
 }
 
+/// Complex batches: the mask is decided on the real parts (less, greater), both parts follow it.
+template <class A>
+inline xsimd::batch<std::complex<double>, A> select(const xsimd::batch_bool<double, A>& m,
+                                                    const xsimd::batch<std::complex<double>, A>& a,
+                                                    const xsimd::batch<std::complex<double>, A>& b) {
+  return {xsimd::select(m, a.real(), b.real()), xsimd::select(m, a.imag(), b.imag())};
+}
+
 // ---- abs, max, min, sign (complex-step safe) -------------------------------------
 inline double abs(double x) { return std::fabs(x); }
 inline std::complex<double> abs(const std::complex<double>& x) {
@@ -110,6 +133,12 @@ inline std::complex<double> abs(const std::complex<double>& x) {
 template <class A>
 inline xsimd::batch<double, A> abs(const xsimd::batch<double, A>& x) {
   return xsimd::abs(x);
+}
+
+/// Lane by lane as the complex overload: the sign of the real part (not the modulus).
+template <class A>
+inline xsimd::batch<std::complex<double>, A> abs(const xsimd::batch<std::complex<double>, A>& x) {
+  return select(x.real() < 0.0, -x, x);
 }
 
 inline double max(double a, double b) { return a < b ? b : a; }
@@ -133,6 +162,17 @@ inline xsimd::batch<double, A> min(const xsimd::batch<double, A>& a,
   return xsimd::min(a, b);
 }
 
+template <class A>
+inline xsimd::batch<std::complex<double>, A> max(const xsimd::batch<std::complex<double>, A>& a,
+                                                 const xsimd::batch<std::complex<double>, A>& b) {
+  return select(a.real() < b.real(), b, a);
+}
+template <class A>
+inline xsimd::batch<std::complex<double>, A> min(const xsimd::batch<std::complex<double>, A>& a,
+                                                 const xsimd::batch<std::complex<double>, A>& b) {
+  return select(b.real() < a.real(), b, a);
+}
+
 /// \brief +1 where the real part is >= 0, -1 elsewhere (a constant: derivative 0).
 template <scalar T>
 inline T sign(const T& x) {
@@ -148,6 +188,21 @@ inline xsimd::batch<double, A> sqrt(const xsimd::batch<double, A>& x) {
   return xsimd::sqrt(x);
 }
 
+/// Complex batches: the principal branch (Kahan's
+/// form, as C99 csqrt, no cancellation): t = sqrt((|z| + |x|) / 2), then (t, y / 2t) for x >= 0 and
+/// (|y| / 2t, +-t) for x < 0; sqrt(0) = 0. |z| by sqrt(x^2 + y^2), exact to rounding
+/// for the kernels' arguments (|x| and |y| far from overflow and underflow: a complex
+/// step's y^2 underflows to 0 beside x^2, which is the rounded value anyway).
+template <class A>
+inline xsimd::batch<std::complex<double>, A> sqrt(const xsimd::batch<std::complex<double>, A>& z) {
+  using R = xsimd::batch<double, A>;
+  const R x = z.real(), y = z.imag();
+  const R t = xsimd::sqrt(R(0.5) * (xsimd::sqrt(x * x + y * y) + xsimd::abs(x)));
+  const R u = xsimd::select(t == R(0.0), R(0.0), y / (R(2.0) * t));
+  const auto neg = x < R(0.0);
+  return {xsimd::select(neg, xsimd::abs(u), t), xsimd::select(neg, xsimd::copysign(t, y), u)};
+}
+
 inline double pow(double x, double e) { return std::pow(x, e); }
 inline std::complex<double> pow(const std::complex<double>& x, double e) {
   return std::pow(x, e);
@@ -157,10 +212,20 @@ inline xsimd::batch<double, A> pow(const xsimd::batch<double, A>& x, double e) {
   return xsimd::pow(x, xsimd::batch<double, A>(e));
 }
 
+template <class A>
+inline xsimd::batch<std::complex<double>, A> pow(const xsimd::batch<std::complex<double>, A>& x, double e) {
+  return xsimd::pow(x, xsimd::batch<std::complex<double>, A>(e));
+}
+
 inline double log(double x) { return std::log(x); }
 inline std::complex<double> log(const std::complex<double>& x) { return std::log(x); }
 template <class A>
 inline xsimd::batch<double, A> log(const xsimd::batch<double, A>& x) {
+  return xsimd::log(x);
+}
+
+template <class A>
+inline xsimd::batch<std::complex<double>, A> log(const xsimd::batch<std::complex<double>, A>& x) {
   return xsimd::log(x);
 }
 

@@ -2,9 +2,9 @@
 /// \file
 /// \brief Loads and stores of the scalar a kernel runs on from the storage scalar's
 /// arrays, and the loop over a row of contiguous cells in batches: kernels are written
-/// once over T and run on xsimd batches for double storage, lane by lane for the tail
-/// and for std::complex<double> storage (complex steps are never batched).
+/// once over T and run on xsimd batches, lane by lane for a row's tail.
 
+#include <complex>
 #include <cstddef>
 #include <type_traits>
 
@@ -15,7 +15,11 @@
 namespace squall {
 
 /// \brief The batch type a kernel over Real storage runs on: xsimd's widest double
-/// batch of the build (AVX2: 4 lanes, AVX-512: 8) for double, Real itself otherwise.
+/// batch of the build (AVX2: 4 lanes, AVX-512: 8) for double; for std::complex<double>
+/// (complex steps) xsimd's batch of as many complex lanes, a batch of real parts and one
+/// of imaginary parts, loaded from and stored to the interleaved storage (the
+/// deinterleaving shuffles cost far less than running the kernels lane by lane, which
+/// made a complex iteration 7.7 times a real one); Real itself otherwise.
 template <class Real>
 struct simd_of {
   using type = Real;
@@ -24,20 +28,96 @@ template <>
 struct simd_of<double> {
   using type = xsimd::batch<double>;
 };
+template <>
+struct simd_of<std::complex<double>> {
+  using type = xsimd::batch<std::complex<double>>;
+};
 template <class Real>
 using simd_t = typename simd_of<Real>::type;
+
+namespace detail {
+template <class T>
+struct is_complex_batch : std::false_type {};
+template <class A>
+struct is_complex_batch<xsimd::batch<std::complex<double>, A>> : std::true_type {};
+
+/// \brief L interleaved complex values (re, im, re, im, ...) from p as a batch of real
+/// parts and one of imaginary parts, and back. Our own shuffles for AVX (4 lanes: two
+/// 128-bit lane swaps and two unpacks) and AVX-512 (8: two two-source permutes), as
+/// xsimd 8's own complex load trips GCC's -Wmaybe-uninitialized; through a small array
+/// elsewhere.
+template <class A>
+inline xsimd::batch<std::complex<double>, A> load_complex(const std::complex<double>* p) {
+  using R = xsimd::batch<double, A>;
+  constexpr std::size_t L = R::size;
+  const double* d = reinterpret_cast<const double*>(p);  // [complex.numbers]: array of 2 doubles
+  const R lo = R::load_unaligned(d), hi = R::load_unaligned(d + L);
+#if defined(__AVX512F__)
+  if constexpr (L == 8) {
+    const __m512i ire = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), iim = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+    return {R(_mm512_permutex2var_pd(lo, ire, hi)), R(_mm512_permutex2var_pd(lo, iim, hi))};
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (L == 4) {
+    const __m256d t0 = _mm256_permute2f128_pd(lo, hi, 0x20), t1 = _mm256_permute2f128_pd(lo, hi, 0x31);
+    return {R(_mm256_unpacklo_pd(t0, t1)), R(_mm256_unpackhi_pd(t0, t1))};
+  }
+#endif
+  alignas(64) double re[L], im[L];
+  for (std::size_t l = 0; l < L; ++l) {
+    re[l] = d[2 * l];
+    im[l] = d[2 * l + 1];
+  }
+  return {R::load_aligned(re), R::load_aligned(im)};
+}
+template <class A>
+inline void store_complex(std::complex<double>* p, const xsimd::batch<std::complex<double>, A>& x) {
+  using R = xsimd::batch<double, A>;
+  constexpr std::size_t L = R::size;
+  double* d = reinterpret_cast<double*>(p);
+  const R re = x.real(), im = x.imag();
+#if defined(__AVX512F__)
+  if constexpr (L == 8) {
+    const __m512i ilo = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), ihi = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+    R(_mm512_permutex2var_pd(re, ilo, im)).store_unaligned(d);
+    R(_mm512_permutex2var_pd(re, ihi, im)).store_unaligned(d + L);
+    return;
+  }
+#endif
+#if defined(__AVX__)
+  if constexpr (L == 4) {
+    const __m256d t0 = _mm256_unpacklo_pd(re, im), t1 = _mm256_unpackhi_pd(re, im);
+    R(_mm256_permute2f128_pd(t0, t1, 0x20)).store_unaligned(d);
+    R(_mm256_permute2f128_pd(t0, t1, 0x31)).store_unaligned(d + L);
+    return;
+  }
+#endif
+  alignas(64) double a[L], b[L];
+  re.store_aligned(a);
+  im.store_aligned(b);
+  for (std::size_t l = 0; l < L; ++l) {
+    d[2 * l] = a[l];
+    d[2 * l + 1] = b[l];
+  }
+}
+}  // namespace detail
 
 /// \brief lanes_v<T> consecutive values from p (unaligned: rows start anywhere).
 template <class T, class Real>
 inline T simd_load(const Real* p) {
-  if constexpr (is_batch_v<T>)
+  if constexpr (detail::is_complex_batch<T>::value)
+    return detail::load_complex<typename T::arch_type>(p);
+  else if constexpr (is_batch_v<T>)
     return T::load_unaligned(p);
   else
     return T(*p);
 }
 template <class T, class Real>
 inline void simd_store(Real* p, const T& x) {
-  if constexpr (is_batch_v<T>)
+  if constexpr (detail::is_complex_batch<T>::value)
+    detail::store_complex(p, x);
+  else if constexpr (is_batch_v<T>)
     x.store_unaligned(p);
   else
     *p = x;
