@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <vector>
 
@@ -25,9 +26,12 @@ namespace {
 using namespace squall;
 using namespace squall::bench;
 
-/// One full LU-SGS iteration (residual, forward and backward sweeps, update) per pass.
+/// One full LU-SGS iteration (residual, forward and backward sweeps, update) per pass;
+/// Real = std::complex<double>: the same iteration of a complex-step run (issue 9: at
+/// most 3 times the real one).
+template <class Real = double>
 void lusgs_iteration_euler3d(benchmark::State& st) {
-  auto s = make_solver(int(st.range(0)));
+  auto s = make_solver<Real>(int(st.range(0)));
   for (int it = 0; it < 2; ++it) s.iterate();  // warm the caches and the allocations
   for (auto _ : st) {
     double res = s.iterate();
@@ -51,9 +55,9 @@ void inviscid_residual_euler3d(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(lusgs_iteration_euler3d)->Arg(64)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(lusgs_iteration_euler3d<>)->Name("lusgs_iteration_euler3d")->Arg(64)->Arg(32)->Unit(benchmark::kMillisecond);
 /// The linearity curve of issue 9: one block of n^3 cells from 1.06e4 (22^3) to 1e6 (100^3).
-BENCHMARK(lusgs_iteration_euler3d)
+BENCHMARK(lusgs_iteration_euler3d<>)
     ->Name("lusgs_iteration_euler3d_size")
     ->Arg(22)
     ->Arg(32)
@@ -61,5 +65,11 @@ BENCHMARK(lusgs_iteration_euler3d)
     ->Arg(64)
     ->Arg(80)
     ->Arg(100)
+    ->Unit(benchmark::kMillisecond);
+/// Complex step against real on one 40^3 block (the ratio is issue 9's complex-step cost).
+BENCHMARK(lusgs_iteration_euler3d<double>)->Name("lusgs_iteration_euler3d_real")->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(lusgs_iteration_euler3d<std::complex<double>>)
+    ->Name("lusgs_iteration_euler3d_complex")
+    ->Arg(40)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(inviscid_residual_euler3d)->Arg(64)->Arg(32)->Unit(benchmark::kMillisecond);

@@ -40,7 +40,9 @@ inline block<3> perturbed_cube(int n, double a) {
 /// \brief The solver of the benchmarks: far field on every face, M = 0.8 at 2 degrees,
 /// third order (kappa = 1/3, van Albada limiter, the production setting), Roe flux,
 /// fixed CFL 5 (no ramp), and a smooth 5 % perturbation of the free-stream state.
-inline euler_solver<3> make_solver(int n) {
+/// Real = std::complex<double>: the complex-step run of the same problem, alpha + i 1e-30.
+template <class Real = double>
+euler_solver<3, Real> make_solver(int n) {
   std::vector<bc_patch> patches;
   for (int d = 0; d < 3; ++d)
     for (int s = 0; s < 2; ++s)
@@ -51,19 +53,22 @@ inline euler_solver<3> make_solver(int n) {
   steady_settings set;
   set.cfl = 5.0;
   set.cfl_start = 5.0;
-  euler_solver<3> s({perturbed_cube(n, 0.02)}, patches, {0.8, 2.0 * M_PI / 180.0}, disc, set);
+  Real alpha(2.0 * M_PI / 180.0);
+  if constexpr (scalar_traits<Real>::is_complex) alpha += Real(0.0, 1e-30);
+  euler_solver<3, Real> s(convert_blocks<Real>(std::vector<block<3>>{perturbed_cube(n, 0.02)}), patches,
+                          {Real(0.8), alpha}, disc, set);
   const auto& B = s.blocks()[0];
   const auto w_inf = s.free_stream().primitive(s.gas());
   s.each_cell(0, [&](std::ptrdiff_t p, int i, int j, int k) {
     const auto x = B.cell_centre(i, j, k);
-    const double f = 0.05 * std::sin(2.0 * M_PI * x[0]) * std::sin(2.0 * M_PI * x[1]) *
+    const Real f = 0.05 * std::sin(2.0 * M_PI * x[0]) * std::sin(2.0 * M_PI * x[1]) *
                      std::cos(2.0 * M_PI * x[2]);
     auto w = w_inf;
     w[0] *= 1.0 + f;
     w[1] += f;
     w[3] -= 0.5 * f;
     w[4] *= 1.0 + 1.4 * f;
-    s.q(0).set(p, s.gas().to_conservative<3>(w));
+    s.q(0).set(p, s.gas().template to_conservative<3>(w));
   });
   return s;
 }

@@ -51,4 +51,10 @@ svec<T, N> load_cells(const cell_field<Real, N>& f, std::ptrdiff_t p) {
   return s;
 }
 
+/// \brief Store the N values of lanes_v<T> consecutive cells from padded index p.
+template <class T, class Real, std::size_t N>
+void store_cells(cell_field<Real, N>& f, std::ptrdiff_t p, const svec<T, N>& s) {
+  for (std::size_t v = 0; v < N; ++v) simd_store(f.data(v) + p, s[v]);
+}
+
 }  // namespace squall

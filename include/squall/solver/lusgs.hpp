@@ -9,7 +9,8 @@
 ///   (U dQ)_i = sum over upper neighbours  1/2 ( dF_nb(S) - lambda_f dQ_nb),
 /// where S is the face's area vector (+d) and dF_nb(S) = F(Q_nb + dQ_nb).S - F(Q_nb).S,
 /// so no Jacobian is ever formed. The sum of a cell's own Jacobian terms vanishes
-/// because its face vectors close. Halo neighbours contribute nothing (dQ = 0 there).
+/// because its face vectors close. Halo neighbours contribute nothing (dQ = 0 there: their
+/// terms are skipped).
 /// On several threads (not already inside a parallel region, and for a block of at
 /// least min_parallel_cells) a 3D block is swept by
 /// i-lines on hyperplanes j + k = const, with results equal to the serial sweep's.
@@ -38,9 +39,10 @@ state<Real, Dim> flux_increment(const ideal_gas& gas, const state<Real, Dim>& q,
 /// \brief Physical flux F(u).S - u s_dot from conserved variables in one pass (no
 /// primitive/conservative round trip): theta = m.S / rho - s_dot,
 /// F = (rho theta, m theta + p S, (rho E + p) theta + p s_dot). The sweeps take both
-/// terms of an increment from it, so dq = 0 gives a zero increment exactly.
+/// terms of an increment from it, so dq = 0 gives a zero increment exactly. Always
+/// inlined: the sweeps' hot loop (out of line, its batches go through memory).
 template <int Dim, class T>
-state<T, Dim> conservative_flux(const ideal_gas& gas, const state<T, Dim>& u, const vec<T, Dim>& S,
+[[gnu::always_inline]] inline state<T, Dim> conservative_flux(const ideal_gas& gas, const state<T, Dim>& u, const vec<T, Dim>& S,
                                 const T& s_dot) {
   const T inv_rho = T(1.0) / u[0];
   T ms = u[1] * S[0], m2 = u[1] * u[1];
@@ -57,8 +59,11 @@ state<T, Dim> conservative_flux(const ideal_gas& gas, const state<T, Dim>& u, co
   return f;
 }
 
-/// \brief Solve (D + L) D^-1 (D + U) dq = rhs on one block; diag holds D per padded cell;
-/// the off-diagonal terms are scaled by offdiag_scale (phi^i = 1/(1+phi) in Eq. 2).
+/// \brief Solve (D + L) D^-1 (D + U) dq = rhs (negate_rhs: = -rhs, the steady
+/// iteration's -R without a pass negating R and one restoring it) on one block; diag
+/// holds D per padded cell; the off-diagonal terms are scaled by offdiag_scale (phi^i =
+/// 1/(1+phi) in Eq. 2). Only the interior of dq is written (each cell by the forward
+/// sweep before any cell reads it); its halos are never read.
 ///
 /// By i-lines: a line's terms from the neighbouring lines along j and k (final already)
 /// and F(q) of its i-neighbours go in batches along i (core/simd_access.hpp); only the
@@ -68,11 +73,11 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
                   const cell_field<Real, n_vars<Dim>>& q, const std::array<std::vector<Real>, Dim>& lam,
                   const std::vector<Real>& diag, const cell_field<Real, n_vars<Dim>>& rhs,
                   cell_field<Real, n_vars<Dim>>& dq, double offdiag_scale = 1.0,
-                  std::type_identity_t<const std::array<std::vector<Real>, Dim>*> sdot = nullptr) {
+                  std::type_identity_t<const std::array<std::vector<Real>, Dim>*> sdot = nullptr,
+                  bool negate_rhs = false) {
   constexpr std::size_t N = n_vars<Dim>;
   const int ni = B.n(0), nj = B.n(1), nk = Dim == 3 ? B.n(2) : 1;
   const int nn[3] = {ni, nj, nk};
-  dq.fill(Real(0.0));
   const Real half(0.5 * offdiag_scale);  // phi^i / 2 in the unsteady form (Eq. 2)
   const auto face = [&]<class T>(std::type_identity<T>, int d, std::ptrdiff_t pf) {
     vec<T, Dim> S;
@@ -99,9 +104,11 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       const std::type_identity<T> t;
       const std::ptrdiff_t p = p0 + i;
       state<T, Dim> acc;
-      if (forward)
+      if (forward) {
         acc = load_cells<T>(rhs, p);
-      else
+        if (negate_rhs)
+          for (auto& a : acc) a = -a;
+      } else
         for (auto& a : acc) a = T(0.0);
       for (int d = 1; d < Dim; ++d) {
         if (forward ? id[d] == 0 : id[d] == nn[d] - 1) continue;

@@ -79,6 +79,12 @@ using face_rates = std::array<std::vector<Real>, Dim>;
 /// \brief Numerical flux f and spectral radius lam of the faces d - 1/2 of lanes_v<T>
 /// consecutive cells from padded index p: face_flux and max_wave_speed_w of the mean
 /// state, written once over T (double, xsimd batch, complex).
+///
+/// Flattened: everything it calls (MUSCL, the limiter, the flux's wave decomposition)
+/// is inlined into it whatever the translation unit's inlining budget. Without it GCC
+/// kept detail::decompose and kappa_correction out of line in some translation units
+/// (the batches then pass through memory), and which copy the linker kept decided the
+/// speed of a whole binary.
 template <class T, int Dim, class Real>
 void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
                      const cell_field<Real, n_vars<Dim>>& w, int d, std::ptrdiff_t p,
@@ -109,6 +115,9 @@ void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
 /// faces along i go to a row buffer, then each cell takes -F(i - 1/2) + F(i + 1/2); rows
 /// along j and k add to the cells on both sides directly. Every cell takes its terms in
 /// the order of the plain face loop (face d - 1/2 before d + 1/2, direction by direction).
+/// The rows along i come first and set every interior cell's R (0 - F(i - 1/2), the
+/// bits of adding to a zeroed R), so R is not zeroed in a pass of its own; its halos
+/// are never written (they keep the zeros of the field's construction).
 template <int Dim, class Real>
 void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
                        const cell_field<Real, n_vars<Dim>>& w, const discretisation& disc,
@@ -116,7 +125,6 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
                        std::type_identity_t<const face_rates<Dim, Real>*> sdot = nullptr) {
   constexpr std::size_t N = n_vars<Dim>;
   constexpr int L = int(lanes_v<simd_t<Real>>);
-  r.fill(Real(0.0));
   for (int d = 0; d < Dim; ++d) {
     // every face's entry is written below; the rest stay 0 from the first call
     if (lam[d].size() != B.n_padded()) lam[d].assign(B.n_padded(), Real(0.0));
@@ -126,8 +134,10 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
     for_each_face_row(B, d, L, [&](int j, int k, int i0, int i1) {
       const std::ptrdiff_t p0 = B.idx(0, j, k);
       const int id = d == 1 ? j : k;
-      // faces along i: the row's fluxes first (thread-local: rows run on the threads)
-      std::vector<Real> row(d == 0 ? N * std::size_t(i1 - i0 + 1) : 0);
+      // faces along i: the row's fluxes first (one buffer per thread: rows run on the
+      // threads; every entry is written before it is read)
+      thread_local std::vector<Real> row;
+      if (d == 0) row.resize(N * std::size_t(i1 - i0 + 1));
       const auto rf = [&](std::size_t v, int i) -> Real* { return row.data() + v * std::size_t(i1 - i0 + 1) + (i - i0); };
       for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
         using T = decltype(tag);
@@ -146,12 +156,12 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
           for (std::size_t v = 0; v < N; ++v) simd_store(r.data(v) + p, simd_load<T>(r.data(v) + p) - f[v]);
       });
       if (d != 0) return;
-      // cells i0 .. i1 - 2 (faces i0 .. i1 - 1 of the row: i1 = n + 1)
+      // cells i0 .. i1 - 2 (faces i0 .. i1 - 1 of the row: i1 = n + 1): their first terms
       for_each_batch<Real>(i0, i1 - 1, [&](auto tag, int i) {
         using T = decltype(tag);
         const std::ptrdiff_t p = p0 + i;
         for (std::size_t v = 0; v < N; ++v)
-          simd_store(r.data(v) + p, (simd_load<T>(r.data(v) + p) - simd_load<T>(rf(v, i))) + simd_load<T>(rf(v, i + 1)));
+          simd_store(r.data(v) + p, (T(0.0) - simd_load<T>(rf(v, i))) + simd_load<T>(rf(v, i + 1)));
       });
     });
   }

@@ -205,12 +205,28 @@ class euler_solver {
         for (int i = 0; i < B.n(0); ++i) f(B.idx(i, j, k), i, j, k);
   }
 
+  /// \brief Visit the interior cells of block b by rows along i in batches
+  /// (core/simd_access.hpp): f(tag, padded index) with decltype(tag) the scalar of
+  /// lanes_v of them, i in the row in full batches, the row's tail one by one.
+  template <class F>
+  void each_cell_batch(std::size_t b, F&& f) const {
+    const auto& B = m_blocks[b];
+    const int nk = Dim == 3 ? B.n(2) : 1;
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < B.n(1); ++j) {
+        const std::ptrdiff_t p0 = B.idx(0, j, k);
+        for_each_batch<Real>(0, B.n(0), [&](auto tag, int i) { f(tag, p0 + i); });
+      }
+  }
+
   // ---- operators ------------------------------------------------------------------
   /// \brief Primitive variables of the interior, then halos: interfaces, then patches.
   void update_primitive() {
     m_ctx.gas = &m_gas;  // the solver may have been copied or moved since construction
     for_blocks([&](std::size_t b) {
-      each_cell(b, [&](std::ptrdiff_t p, int, int, int) { m_w[b].set(p, m_gas.to_primitive<Dim>(m_q[b].get(p))); });
+      each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
+        store_cells(m_w[b], p, m_gas.to_primitive<Dim>(load_cells<T>(m_q[b], p)));
+      });
     });
     // halos of block b: written only by b's links and patches (in the serial order),
     // read from interior cells, which no block writes in this pass
@@ -297,15 +313,14 @@ class euler_solver {
     const double cfl = current_cfl();
     for_blocks([&](std::size_t b) {
       const auto& B = m_blocks[b];
-      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-        Real sum(0.0);
-        for (int d = 0; d < Dim; ++d) sum += m_lam[b][d][p] + m_lam[b][d][p + B.stride(d)];
+      each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
+        T sum(0.0);
+        for (int d = 0; d < Dim; ++d)
+          sum += simd_load<T>(m_lam[b][d].data() + p) + simd_load<T>(m_lam[b][d].data() + p + B.stride(d));
         // V/dt = (1/2) sum lambda / CFL  (local time step dt = CFL V / (sum lambda / 2))
-        m_diag[b][p] = Real(0.5) * sum * Real(1.0 / cfl + m_set.omega);
+        simd_store(m_diag[b].data() + p, T(0.5) * sum * T(1.0 / cfl + m_set.omega));
       });
-      for (auto& x : m_r[b].raw()) x = -x;
-      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b]);
-      for (auto& x : m_r[b].raw()) x = -x;
+      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b], 1.0, nullptr, true);  // dq from -R
     });
     apply_update();
     ++m_iter;
@@ -695,8 +710,9 @@ class euler_solver {
       });
     });
     for_blocks([&](std::size_t b) {
-      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-        for (std::size_t v = 0; v < N; ++v) m_q[b](v, p) += m_dq[b](v, p);
+      each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
+        for (std::size_t v = 0; v < N; ++v)
+          simd_store(m_q[b].data(v) + p, simd_load<T>(m_q[b].data(v) + p) + simd_load<T>(m_dq[b].data(v) + p));
       });
     });
   }
