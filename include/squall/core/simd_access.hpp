@@ -51,15 +51,16 @@ inline xsimd::batch<std::complex<double>, A> load_complex(const std::complex<dou
   using R = xsimd::batch<double, A>;
   constexpr std::size_t L = R::size;
   const double* d = reinterpret_cast<const double*>(p);  // [complex.numbers]: array of 2 doubles
-  const R lo = R::load_unaligned(d), hi = R::load_unaligned(d + L);
 #if defined(__AVX512F__)
   if constexpr (L == 8) {
+    const R lo = R::load_unaligned(d), hi = R::load_unaligned(d + L);
     const __m512i ire = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), iim = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
     return {R(_mm512_permutex2var_pd(lo, ire, hi)), R(_mm512_permutex2var_pd(lo, iim, hi))};
   }
 #endif
 #if defined(__AVX__)
   if constexpr (L == 4) {
+    const R lo = R::load_unaligned(d), hi = R::load_unaligned(d + L);
     const __m256d t0 = _mm256_permute2f128_pd(lo, hi, 0x20), t1 = _mm256_permute2f128_pd(lo, hi, 0x31);
     return {R(_mm256_unpacklo_pd(t0, t1)), R(_mm256_unpackhi_pd(t0, t1))};
   }
@@ -76,7 +77,7 @@ inline void store_complex(std::complex<double>* p, const xsimd::batch<std::compl
   using R = xsimd::batch<double, A>;
   constexpr std::size_t L = R::size;
   double* d = reinterpret_cast<double*>(p);
-  const R re = x.real(), im = x.imag();
+  const R re = x.real(), im = x.imag();  // (both used on every path)
 #if defined(__AVX512F__)
   if constexpr (L == 8) {
     const __m512i ilo = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), ihi = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
