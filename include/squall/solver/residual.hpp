@@ -78,13 +78,9 @@ using face_rates = std::array<std::vector<Real>, Dim>;
 
 /// \brief Numerical flux f and spectral radius lam of the faces d - 1/2 of lanes_v<T>
 /// consecutive cells from padded index p: face_flux and max_wave_speed_w of the mean
-/// state, written once over T (double, xsimd batch, complex).
-///
-/// Flattened: everything it calls (MUSCL, the limiter, the flux's wave decomposition)
-/// is inlined into it whatever the translation unit's inlining budget. Without it GCC
-/// kept detail::decompose and kappa_correction out of line in some translation units
-/// (the batches then pass through memory), and which copy the linker kept decided the
-/// speed of a whole binary.
+/// state, written once over T (double, xsimd batch, complex). (GCC keeps
+/// detail::decompose and kappa_correction out of line here; [[gnu::flatten]] inlining
+/// them was measured, bench/README.md session 5, and gained nothing beyond the noise.)
 template <class T, int Dim, class Real>
 void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
                      const cell_field<Real, n_vars<Dim>>& w, int d, std::ptrdiff_t p,
