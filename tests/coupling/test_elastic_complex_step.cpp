@@ -9,8 +9,8 @@
 // Case: the supersonic biconvex cruise of test_coupled_complex_step (biconvex_cruise.hpp)
 // in a 1 - cos gust of H = 2 chords, 40 steps of dt = 0.1, three subiterations; one
 // camber mode u = (0, (x - 0.25)^2) (x clamped to the chord) of w = 0.8, C = 0.05, 2 %
-// damping, deforming the grid within 1.5 chords of the wall. Finite-difference steps:
-// relative 1e-5 and 1e-4 (see the test for which error bounds which).
+// damping, deforming the grid within 1.5 chords of the wall. Reference: fourth-order
+// central differences at relative step 1e-3 (see the test for why).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -108,28 +108,38 @@ TEST_CASE("complex step in an elastic mode's frequency: the coupled histories ag
     MESSAGE(what << ": real part vs the real run " << real_gap << "; complex run " << complex_s << " s = "
                  << complex_s / real_s << " real runs");
     CHECK(real_gap < 1e-13);
-    // Im / h vs central differences of relative steps 1e-5 and 1e-4. The flow's
-    // histories depend on w only through the small deflection (|d z / dw| ~ 1e-2 |z|),
-    // so their differences are round-off bound at 1e-5 (1e-14 |z| / (2 dw) ~ 1e-7 of
-    // the derivative) and balanced at 1e-4, where the truncation (measured 2.6e-7 at
-    // 1e-3, so 2.6e-9 here) is as large; q itself is truncation bound at both.
-    for (const double rel : {1e-5, 1e-4}) {
-      const double dx = rel * omega_base;
-      const auto plus = run<double>(bc, omega_base + dx, with_plunge);
-      const auto minus = run<double>(bc, omega_base - dx, with_plunge);
-      double worst = 0.0;
-      for (int k = 0; k < 4; ++k) {
-        std::vector<double> fd;
-        for (int n = 0; n < steps; ++n) fd.push_back((member(plus, k)[n] - member(minus, k)[n]) / (2.0 * dx));
-        const double g = relative_gap(split(member(cs, k), h_cs).derivative, fd), big = std::fabs(fd.back());
-        worst = std::max(worst, g);
-        MESSAGE(std::setprecision(3) << what << ", step " << rel << ": d" << names[k]
-                                     << "/dw complex step vs central difference " << g << " relative (|FD| at the end "
-                                     << big << ")");
-        CHECK(big > 1e-6);  // the frequency does move every history
-        if (k == 2) CHECK(g < (rel < 5e-5 ? 1e-9 : 5e-9));  // measured 4.3e-10 / 1.8e-10 (1e-5), 2.7e-9 / 2.5e-9 (1e-4)
+    // Im / h vs finite differences of real runs. The flow's histories depend on w only
+    // through the small deflection (|d z / dw| ~ 1e-2 |z|), so a second-order central
+    // difference is round-off bound at relative steps <= 1e-4 (1e-14 |z| / (2 dw), about
+    // 1e-8 of the derivative there, and its size moves with the rounding of the real
+    // runs: 1.2e-8 and 3.3e-8 on two builds of equal kernels) and truncation bound above
+    // (2.6e-7 at 1e-3). The reference is therefore the fourth-order central difference
+    // (8 [f(w + d) - f(w - d)] - [f(w + 2d) - f(w - 2d)]) / (12 d) at relative d = 1e-3:
+    // truncation O(d^4), round-off 1e-14 / (1e-3 1e-2), about 1e-9. The second-order
+    // difference at 1e-4 is reported beside it.
+    const double dx = 1e-3 * omega_base, dx2 = 1e-4 * omega_base;
+    const auto p1 = run<double>(bc, omega_base + dx, with_plunge), m1 = run<double>(bc, omega_base - dx, with_plunge);
+    const auto p2 = run<double>(bc, omega_base + 2.0 * dx, with_plunge),
+               m2 = run<double>(bc, omega_base - 2.0 * dx, with_plunge);
+    const auto ps = run<double>(bc, omega_base + dx2, with_plunge), ms = run<double>(bc, omega_base - dx2, with_plunge);
+    double worst = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      std::vector<double> fd4, fd2;
+      for (int n = 0; n < steps; ++n) {
+        fd4.push_back((8.0 * (member(p1, k)[n] - member(m1, k)[n]) - (member(p2, k)[n] - member(m2, k)[n])) /
+                      (12.0 * dx));
+        fd2.push_back((member(ps, k)[n] - member(ms, k)[n]) / (2.0 * dx2));
       }
-      CHECK(worst < (rel < 5e-5 ? 3e-7 : 3e-8));  // measured 1.1e-7 (1e-5), 1.2e-8 (1e-4)
+      const auto d = split(member(cs, k), h_cs).derivative;
+      const double g = relative_gap(d, fd4), g2 = relative_gap(d, fd2), big = std::fabs(fd4.back());
+      worst = std::max(worst, g);
+      MESSAGE(std::setprecision(3) << what << ": d" << names[k] << "/dw complex step vs fourth-order difference (1e-3) "
+                                   << g << ", vs central difference (1e-4) " << g2 << " relative (|FD| at the end "
+                                   << big << ")");
+      CHECK(big > 1e-6);  // the frequency does move every history
+      // the mode's own q carries the derivative at O(1): no 1e-2 loss of digits
+      if (k == 2) CHECK(g < 1e-10);  // measured 6.8e-12 (plunge + mode), 1.0e-11 (mode alone)
     }
+    CHECK(worst < 1e-8);  // measured 1.7e-9 (z'', plunge + mode), 1.0e-9 (CL, mode alone)
   }
 }

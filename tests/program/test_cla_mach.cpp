@@ -52,5 +52,5 @@ TEST_CASE("cla --wrt mach: complex step = central difference of two real runs; A
   // an unknown input is a usage error naming the choices
   r = cli({"cla", (dir / "c.toml").string(), "--wrt", "gamma", "--out", (dir / "x").string()});
   CHECK(r.status == 2);
-  CHECK(r.err.find("--wrt gamma: expected alpha, mach, gust_amplitude, mass or pitch_frequency") != std::string::npos);
+  CHECK(r.err.find("--wrt gamma: expected alpha, mach, gust_amplitude, mass, pitch_frequency or mode_frequency:N") != std::string::npos);
 }

@@ -1,5 +1,5 @@
 /// \file
-/// \brief The command line: parsing, and run_cli's exit statuses and messages (cli.hpp).
+/// \brief The command line: parsing, and run_cli's exit statuses and messages (command_line.hpp, cli.hpp).
 
 #include <doctest/doctest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "command_line.hpp"
 #include "cli_runner.hpp"
 #include "program_test_utils.hpp"
 
