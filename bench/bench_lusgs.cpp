@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bench_problem.hpp"
+#include "squall/solver/lusgs.hpp"
 
 namespace {
 
@@ -53,6 +54,46 @@ void inviscid_residual_euler3d(benchmark::State& st) {
   set_counters(st, s.n_cells());
 }
 
+/// Both LU-SGS sweeps alone (lusgs_sweeps) on the 64^3 problem's block and state: face
+/// spectral radii |u.S| + c|S| of the free stream, D at CFL 5, a right-hand side of
+/// 1e-3 of the state's scale.
+void lusgs_sweeps_euler3d(benchmark::State& st) {
+  auto s = make_solver(int(st.range(0)));
+  const auto& B = s.blocks()[0];
+  const auto& q = s.q(0);
+  const std::size_t np = B.n_padded();
+  const ideal_gas gas;
+  std::array<std::vector<double>, 3> lam;
+  std::vector<double> diag(np, 1.0);
+  cell_field<double, 5> rhs(np), dq(np);
+  const auto w_inf = s.free_stream().primitive(gas);
+  const double c_inf = std::sqrt(gas.gamma * w_inf[4] / w_inf[0]);
+  for (int d = 0; d < 3; ++d) {
+    lam[d].assign(np, 0.0);
+    for (std::size_t p = 0; p < np; ++p) {
+      double un = 0.0, area = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double Sc = B.face_component(d, c)[p];
+        un += w_inf[1 + c] * Sc;
+        area += Sc * Sc;
+      }
+      lam[d][p] = std::abs(un) + c_inf * std::sqrt(area);
+    }
+  }
+  s.each_cell(0, [&](std::ptrdiff_t p, int, int, int) {
+    double sum = 0.0;
+    for (int d = 0; d < 3; ++d) sum += lam[d][std::size_t(p)] + lam[d][std::size_t(p + B.stride(d))];
+    diag[std::size_t(p)] = 0.5 * sum * (1.0 / 5.0 + 1.0);
+    for (std::size_t v = 0; v < 5; ++v) rhs(v, p) = 1e-3 * q(v, p) * std::sin(0.01 * double(p) + double(v));
+  });
+  for (auto _ : st) {
+    lusgs_sweeps<3>(gas, B, q, lam, diag, rhs, dq, 1.0, nullptr, true);
+    benchmark::DoNotOptimize(dq.raw().data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, s.n_cells());
+}
+
 }  // namespace
 
 BENCHMARK(lusgs_iteration_euler3d<>)->Name("lusgs_iteration_euler3d")->Arg(64)->Arg(32)->Unit(benchmark::kMillisecond);
@@ -73,3 +114,4 @@ BENCHMARK(lusgs_iteration_euler3d<std::complex<double>>)
     ->Arg(40)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(inviscid_residual_euler3d)->Arg(64)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(lusgs_sweeps_euler3d)->Arg(64)->Unit(benchmark::kMillisecond);
