@@ -37,6 +37,26 @@ inline std::string sst_cruise(std::string_view regime, std::string_view mach) {
          "[flow]\nmach = " + std::string(mach) + "\nalpha_deg = 2.0\naltitude_m = 8000.0\n\n"
          "[numerics]\nflux = \"modified-hllew\"\ncfl = 50.0\niterations = 1500\nresidual_drop = 6.0\n";
 }
+
+/// \brief The [unsteady], [gust], [dynamics] and [run] tables of the paper's harmonic
+/// studies (Secs. 4.1-4.2): w0 = V/30, k = 0.314, 300 steps of 0.1, all three methods,
+/// rigid plunge; `trim` the [dynamics] line of the mass by Eq. 11 (none: from the
+/// computed cruise lift).
+inline std::string sst_harmonic_study(std::string_view trim) {
+  return "[unsteady]\ndt = 0.1\nsteps = 300\nsubiterations = 3\nphi = 0.5\n\n"
+         "[gust]\ntype = \"harmonic\"\namplitude = 0.0333333333333\nreduced_frequency = 0.314\n\n"
+         "[dynamics]\nmethod = \"all\"\ndof = \"plunge\"\n" + std::string(trim) +
+         "\n[run]\nanalysis = \"unsteady\"\n";
+}
+
+/// \brief The [unsteady] and [gust] tables of Sec. 4.3's gust (200 steps of 0.2; W0 =
+/// 66 ft/s, H = 12.5 MAC, the front 1 MAC ahead of the nose) and the opening of
+/// [dynamics] (direct coupling), which the rigid and the flexible case continue.
+inline std::string sst_one_minus_cosine_gust() {
+  return "[unsteady]\ndt = 0.2\nsteps = 200\nsubiterations = 3\nphi = 0.5\n\n"
+         "[gust]\ntype = \"one-minus-cosine\"\namplitude_fps = 66.0\ngradient_lengths = 12.5\nfront_x = -1.0\n\n"
+         "[dynamics]\nmethod = \"direct\"\n";
+}
 }  // namespace detail
 
 /// \brief The registry, initialised with the embedded cases.
@@ -49,26 +69,7 @@ inline std::vector<builtin_case>& builtin_registry() {
 # in a harmonic vertical perturbation w0 = V/30, k = 0.314; rigid, plunge only; mass by
 # Eq. 11 with the paper's CL0 = 0.108; direct coupling, unsteady and quasi-steady models.
 # The geometry is an assumption (no public lines of NEXST-1): see the README.
-)toml" + detail::sst_cruise("", "2.0") + R"toml(
-[unsteady]
-dt = 0.1
-steps = 300
-subiterations = 3
-phi = 0.5
-
-[gust]
-type = "harmonic"
-amplitude = 0.0333333333333
-reduced_frequency = 0.314
-
-[dynamics]
-method = "all"
-dof = "plunge"
-trim_cl = 0.108
-
-[run]
-analysis = "unsteady"
-)toml"});
+)toml" + detail::sst_cruise("", "2.0") + "\n" + detail::sst_harmonic_study("trim_cl = 0.108\n")});
     c.push_back({"sst-m2-alpha-sweep",
                  "the paper's steady study on the SST-like wing-body (coarse, 30 blocks): M 2.0, alpha 0 to 3 deg, CL_alpha",
                  R"toml(# Sec. 4.1 of the seed paper, the steady part: the SST wing-body at M 2.0, 8000 m, at
@@ -90,25 +91,7 @@ analysis = "alpha-sweep"
 # at M 2: w0 = V/30, k = 0.314; rigid, plunge only; direct coupling, unsteady and
 # quasi-steady models; paper's lag time t0 = 4.22. Subsonic grid: inflow 5 MAC ahead of
 # the nose, sting to 3.5 MAC behind the base, farfield 6 MAC (README, SST grid).
-)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + R"toml(
-[unsteady]
-dt = 0.1
-steps = 300
-subiterations = 3
-phi = 0.5
-
-[gust]
-type = "harmonic"
-amplitude = 0.0333333333333
-reduced_frequency = 0.314
-
-[dynamics]
-method = "all"
-dof = "plunge"
-
-[run]
-analysis = "unsteady"
-)toml"});
+)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + "\n" + detail::sst_harmonic_study("")});
     c.push_back({"sst-m0p9-one-minus-cosine",
                  "the paper's Sec. 4.3 gust on the SST-like wing-body (subsonic grid): M 0.9, 1-cos W0 = 66 ft/s, H = 12.5 MAC, rigid",
                  R"toml(# Sec. 4.3 of the seed paper: the M 0.9, alpha 2 deg, 8000 m cruise of Sec. 4.2 (mass by
@@ -116,26 +99,7 @@ analysis = "unsteady"
 # H = 12.5 chords (25 long). The front starts 1 MAC ahead of the nose tip and convects with
 # V, so the pulse crosses the airplane from the nose; rigid, plunge, direct coupling.
 # Paper: peak lift 166.7 % above cruise.
-)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + R"toml(
-[unsteady]
-dt = 0.2
-steps = 200
-subiterations = 3
-phi = 0.5
-
-[gust]
-type = "one-minus-cosine"
-amplitude_fps = 66.0
-gradient_lengths = 12.5
-front_x = -1.0
-
-[dynamics]
-method = "direct"
-dof = "plunge"
-
-[run]
-analysis = "unsteady"
-)toml"});
+)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + "\n" + detail::sst_one_minus_cosine_gust() + "dof = \"plunge\"\n\n[run]\nanalysis = \"unsteady\"\n"});
     c.push_back({"sst-m0p9-one-minus-cosine-flexible",
                  "sst-m0p9-one-minus-cosine with six elastic plate modes of the wing (Sec. 4.3, Figs. 3-4): modal, direct",
                  R"toml(# Sec. 4.3 of the seed paper, flexible: the rigid case sst-m0p9-one-minus-cosine (M 0.9,
@@ -146,22 +110,7 @@ analysis = "unsteady"
 # the tip and the straight trailing edge of the cranked arrow (5.357 m^2 against 5.06),
 # solid 7075 aluminium with the wing's 3 % thickness in the NACA 4-digit form (the paper
 # used the modes of a flutter model "of rigid structure"), 2 % damping in every mode.
-)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + R"toml(
-[unsteady]
-dt = 0.2
-steps = 200
-subiterations = 3
-phi = 0.5
-
-[gust]
-type = "one-minus-cosine"
-amplitude_fps = 66.0
-gradient_lengths = 12.5
-front_x = -1.0
-
-[dynamics]
-method = "direct"
-dof = "modal"
+)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + "\n" + detail::sst_one_minus_cosine_gust() + R"toml(dof = "modal"
 damping = 0.02
 deformation_radius = 1.0    # MAC: the grid deforms within one chord of the wall
 
