@@ -19,7 +19,7 @@
 #include "cli_runner.hpp"
 #include "program_test_utils.hpp"
 #include "squall/gas/atmosphere.hpp"
-#include <Eigen/Dense>
+#include "vibration_fit.hpp"
 
 using namespace squall;
 using namespace squall::program;
@@ -86,34 +86,17 @@ TEST_CASE("modal run: a heavy, stiff wing flies as the rigid airplane and vibrat
   // fitted by least squares over t > 20 for each trial w, and the best w must be the
   // mode's, 2 pi 10 Hz in V_inf / c
   const auto t = column(m, nm, "t");
-  auto misfit = [&](double w) {
-    std::vector<std::size_t> rows;
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] > 20.0) rows.push_back(k);
-    Eigen::MatrixXd A(Eigen::Index(rows.size()), 5);
-    Eigen::VectorXd y(Eigen::Index(rows.size()));
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const double tk = t[rows[r]];
-      A.row(Eigen::Index(r)) << 1.0, tk, tk * tk, std::cos(w * tk), std::sin(w * tk);
-      y(Eigen::Index(r)) = q[rows[r]];
-    }
-    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(y);
-    return (A * c - y).norm();
-  };
   const auto atm = isa_atmosphere(8000.0);
   const double V = 0.5 * atm.speed_of_sound_m_s, w_mode = 2.0 * std::numbers::pi * 10.0 / V;  // c = 1 m
-  double best = 0.0, best_misfit = 1e300;
-  for (int i = -200; i <= 200; ++i) {
-    const double w = w_mode * (1.0 + 1e-3 * i);
-    if (const double f = misfit(w); f < best_misfit) best_misfit = f, best = w;
-  }
+  const auto fit = fit_vibration(t, q, 20.0, w_mode, 1e-3);
+  const double best = fit.omega, best_misfit = fit.rms;
   MESSAGE("free-vibration frequency " << best << " V_inf/c, the mode's " << w_mode << " (ratio " << best / w_mode
                                       << ", fit residual " << best_misfit << " for q up to " << qmax << ")");
   // the Eq. 6 scheme alone runs 0.22 % slow at omega dt = 0.08 (its period error,
   // measured on the free oscillator); the air adds a stiffness and damping of order C
   // ~ 1e-5; the trial frequencies are 0.1 % apart: within 0.5 %
   CHECK(std::fabs(best / w_mode - 1.0) < 5e-3);
-  CHECK(best_misfit < 0.1 * qmax * std::sqrt(double(steps)));  // the fit describes q (RMS misfit < 10 % of its peak)
+  CHECK(best_misfit < 0.1 * qmax);  // the fit describes q (RMS misfit < 10 % of its peak)
 }
 
 TEST_CASE("modal run: restarted from its checkpoint and extended, the history equals the longer run byte for byte") {

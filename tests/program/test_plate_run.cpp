@@ -16,13 +16,12 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "cli_runner.hpp"
 #include "program_test_utils.hpp"
 #include "squall/dynamics/plate_modes.hpp"
 #include "squall/gas/atmosphere.hpp"
 #include "squall/mesh/generators.hpp"
+#include "vibration_fit.hpp"
 
 using namespace squall;
 using namespace squall::program::test;
@@ -137,25 +136,10 @@ TEST_CASE("plate-model run on a 3D wing: the heavy, stiff plate flies as the rig
   const auto zroot = (2.0 + std::sqrt(1.0 + 2.0 * iwh)) / (3.0 - 2.0 * iwh);
   const double w_bdf2 = std::arg(zroot) / dt;
   const auto t = column(m, nm, "t");
-  auto misfit = [&](double w) {
-    std::vector<std::size_t> rows;
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] > 20.0) rows.push_back(k);
-    Eigen::MatrixXd A(Eigen::Index(rows.size()), 5);
-    Eigen::VectorXd y(Eigen::Index(rows.size()));
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const double tk = t[rows[r]];
-      A.row(Eigen::Index(r)) << 1.0, tk, tk * tk, std::cos(w * tk), std::sin(w * tk);
-      y(Eigen::Index(r)) = q[rows[r]] / qmax;
-    }
-    const Eigen::VectorXd coef = A.colPivHouseholderQr().solve(y);
-    return (A * coef - y).norm() / std::sqrt(double(rows.size()));
-  };
-  double best = 0.0, best_misfit = 1e300;
-  for (int i = -200; i <= 200; ++i) {
-    const double w = w_mode * (1.0 + 1e-4 * i);
-    if (const double f = misfit(w); f < best_misfit) best_misfit = f, best = w;
-  }
+  std::vector<double> q_scaled(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) q_scaled[k] = q[k] / qmax;
+  const auto fit = fit_vibration(t, q_scaled, 20.0, w_mode, 1e-4);
+  const double best = fit.omega, best_misfit = fit.rms;
   MESSAGE("plate mode 1: " << pm.frequency_hz(0) << " Hz, w c / V = " << w_mode << "; BDF2 renders it at " << w_bdf2
                            << " (ratio " << w_bdf2 / w_mode << "); fitted " << best << " (ratio to BDF2 " << best / w_bdf2
                            << ", RMS misfit " << best_misfit << " of the peak q)");
