@@ -81,3 +81,23 @@ TEST_CASE("a 3D ramp split along every direction gives the single-block solution
   CHECK(std::fabs(c1.CL - cn.CL) < 1e-10);
   CHECK(std::fabs(c1.CM - cn.CM) < 1e-10);
 }
+
+TEST_CASE("residual_field holds the R whose norm iterate() returned, per block") {
+  // the M 0.9 stall probe (bench/sst_m0p9_probe.cpp) reads where the residual sits from it
+  ramp_spec sp;
+  sp.ni = 12;
+  sp.nj = 6;
+  auto g = split_block(compression_ramp_3d(sp, 3, 0.2), 0, 0, 2);
+  euler_solver<3> s(g.blocks, g.patches, {2.0, 0.0}, discretisation{}, steady_settings{});
+  for (int it = 0; it < 3; ++it) {
+    const double r = s.iterate();
+    double sum = 0.0;
+    for (std::size_t b = 0; b < s.blocks().size(); ++b)
+      s.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        const double x = s.residual_field(b)(0, p) / s.blocks()[b].volume(p);
+        sum += x * x;
+      });
+    CHECK(r > 0.0);
+    CHECK(std::sqrt(sum / double(s.n_cells())) == doctest::Approx(r).epsilon(1e-13));
+  }
+}

@@ -90,6 +90,9 @@ class euler_solver {
   const discretisation& disc() const { return m_disc; }
   field_type& q(std::size_t b) { return m_q[b]; }
   const field_type& q(std::size_t b) const { return m_q[b]; }
+  /// \brief R of block b as the last iterate() or residual() left it (sum of outward
+  /// fluxes; divide by the volume for the rate): for diagnostics of where a run stalls.
+  const field_type& residual_field(std::size_t b) const { return m_r[b]; }
   const field_type& w(std::size_t b) const { return m_w[b]; }
   const field_type& r(std::size_t b) const { return m_r[b]; }
   int iteration() const { return m_iter; }
