@@ -591,10 +591,11 @@ TEST_CASE("sst wing-body, coarse grid, Euler at M 2, alpha 1 and 2 deg: stable, 
 }
 
 TEST_CASE("sst wing-body, subsonic coarse grid, Euler at M 0.9, alpha 2 deg: stable, CL near the lifting-surface estimate") {
-  // KNOWN LIMIT: at M 0.9 the density residual stalls after about 1.5 - 2 orders (a limit
-  // cycle, also with the limiter off; 2.07 orders after 1500 iterations, 1.96 before the x
-  // spacing was smoothed) and CL wanders with it: 0.1001 .. 0.1060 over iterations
-  // 300 .. 600, 0.1038 after 1500. Until that is fixed
+  // KNOWN LIMIT: at M 0.9 the density residual stalls after about 1.5 - 2 orders (a slowly
+  // damped oscillation on a slow decay, also with the limiter off and at alpha 0; 2.07
+  // orders after 1500 iterations; M 0.6 falls 5 orders: README, "What the stall is") and
+  // CL wanders with it: 0.1001 .. 0.1060 over iterations 300 .. 600, 0.1038 after 1500.
+  // Until that is fixed
   // the 3 % settling of CL is reported (WARN), not asserted; no divergence and the CL level
   // are asserted.
   const auto r = run_sst(2.0, 0.9, sst_spec::coarse_subsonic(), 600);

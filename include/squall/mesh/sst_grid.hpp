@@ -97,8 +97,12 @@
 /// Euler at M 0.9, alpha 2 deg (the steady start of squall run builtin:sst-m0p9-harmonic):
 /// CL 0.1038 after 1500 iterations (0.1039 on the earlier layout, 0.0511 there at 1 deg,
 /// CL_alpha 3.03 per rad). The residual still stalls after about 2 orders (2.07 after 1500
-/// iterations, 1.96 on the earlier layout: the smoother x spacing did not cure the limit
-/// cycle) and CL wanders by +-3 % (0.1001 .. 0.1060 over iterations 300 .. 600).
+/// iterations, 1.96 on the earlier layout) and CL wanders by +-3 % (0.1001 .. 0.1060 over
+/// iterations 300 .. 600), +-1 % later. Not the tip (README, "What the stall is"): alpha 0
+/// stalls alike, the tip closure and a rounded LE change nothing that matters, the limiter
+/// is not the cause; M 0.6 converges 5 orders, M 0.8 2.9: the near-sonic pseudo-time
+/// stiffness with the third-order scheme. The largest (R_rho/V)^2 sits in the 0.0035 MAC
+/// x-cells this H-O grid carries from the tip chord to every theta.
 
 #include <algorithm>
 #include <array>
