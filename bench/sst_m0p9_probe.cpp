@@ -9,7 +9,8 @@
 //  - where the residual sits: (R_rho / V)^2 and R_rho^2 summed per cell over iterations
 //    w0 .. w1, and the density change between iterations d0 and d1 (the shape of the slow
 //    mode) times the volume, each as its largest cells (block, i, j, k, centre x, radius,
-//    theta from -z, local Mach, cell lengths along i, j, k) and shares by x and radius.
+//    theta from -z, local Mach, cell lengths along i, j, k) and shares by x and radius;
+//  - the largest local Mach number at the end and how many cells are supersonic.
 // It writes hist.csv (iteration, residual, CL) in the working folder.
 //
 // Usage: squall_sst_probe [key=value ...], keys (default): iter (1500), order (3),
@@ -172,6 +173,24 @@ int main(int argc, char** argv) {
                 "CL %.5f .. %.5f (standard deviation %.5f)\n",
                 lo, n, sy / m, 1000.0 * slope, std::sqrt(sc / m), best, clmin, clmax,
                 std::sqrt(std::max(0.0, c2 / m - (c1 / m) * (c1 / m))));
+  }
+  {  // supersonic cells at the end: a pocket (and its shock) would make the case transonic
+    double mmax = 0.0;
+    std::size_t n_sup = 0, bmax = 0;
+    int imax[3] = {0, 0, 0};
+    for (std::size_t b = 0; b < s.blocks().size(); ++b)
+      s.each_cell(b, [&](std::ptrdiff_t p, int i, int j, int k) {
+        const auto& q = s.q(b);
+        const double rho = q(0, p), u2 = (q(1, p) * q(1, p) + q(2, p) * q(2, p) + q(3, p) * q(3, p)) / (rho * rho);
+        const double pr = (s.gas().gamma - 1.0) * (q(4, p) - 0.5 * rho * u2);
+        const double M = std::sqrt(u2 / (s.gas().gamma * pr / rho));
+        n_sup += M > 1.0;
+        if (M > mmax) mmax = M, bmax = b, imax[0] = i, imax[1] = j, imax[2] = k;
+      });
+    const auto x = s.blocks()[bmax].cell_centre(imax[0], imax[1], imax[2]);
+    std::printf("largest local Mach %.4f (block %zu, cell %d %d %d, x %.3f, r %.3f, theta %.1f deg); %zu cells above 1\n",
+                mmax, bmax, imax[0], imax[1], imax[2], x[0], std::hypot(x[1], x[2]),
+                std::atan2(x[1], -x[2]) * 180.0 / M_PI, n_sup);
   }
   const probe pr{s};
   if (n >= w1) pr.report("(R_rho / V)^2 over the window w0 .. w1", rv2);
