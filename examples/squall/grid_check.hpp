@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "case_config.hpp"
 #include "case_grid.hpp"
 #include "squall/io/plot3d.hpp"
+#include "squall/mesh/grid_quality.hpp"
 #include "squall/mesh/interface.hpp"
 
 namespace squall::program {
@@ -37,6 +39,45 @@ inline void print_blocks(const grid_overview& g, std::ostream& out) {
     if (g.dim == 3) out << " x " << n[2];
     out << " cells\n";
   }
+}
+
+/// \brief The grid quality lines of `squall check` (mesh/grid_quality.hpp for the
+/// definitions); blocks and cells 1-based as everywhere in the program's messages.
+inline void print_grid_quality(const grid_quality& q, int dim, std::ostream& out) {
+  const auto where = [&](const quality_site& s) {
+    std::ostringstream w;
+    if (s.block < 0) return std::string("none measured");
+    w << "block " << s.block + 1 << ", cell (" << s.cell[0] + 1 << ", " << s.cell[1] + 1;
+    if (dim == 3) w << ", " << s.cell[2] + 1;
+    w << ")";
+    if (s.dir >= 0) w << (s.dir == 0 ? ", along i" : s.dir == 1 ? ", along j" : ", along k");
+    return w.str();
+  };
+  const auto old = out.flags();
+  const auto prec = out.precision(4);
+  out << "  grid quality (face-centre extents; ratios within blocks):\n";
+  out << "    cell volumes " << q.min_volume.value << " .. " << q.max_volume.value << " (smallest: "
+      << where(q.min_volume) << ")\n";
+  out << "    smoothness: largest volume ratio of face neighbours " << q.volume_ratio.value << " ("
+      << where(q.volume_ratio) << ")\n";
+  out << "    largest aspect ratio " << q.aspect_ratio.value << " (" << where(q.aspect_ratio) << ")\n";
+  out << "    largest skew " << q.skew_deg.value << " deg from orthogonal (" << where(q.skew_deg) << ")\n";
+  if (q.degenerate_cells > 0)
+    out << "    " << q.degenerate_cells << " cells with a collapsed extent (not measured)\n";
+  if (q.wall_faces == 0) {
+    out << "    no wall faces\n";
+  } else {
+    out << "    wall: " << q.wall_faces << " faces";
+    if (q.degenerate_wall_faces > 0) out << " (" << q.degenerate_wall_faces << " of zero area, not measured)";
+    if (q.wall_faces > q.degenerate_wall_faces) {
+      out << "; grid line off the wall " << q.mean_wall_angle_deg << " deg from the normal on average, "
+          << q.wall_angle_deg.value << " at most (" << where(q.wall_angle_deg) << "); first cell centres "
+          << q.min_wall_distance.value << " .. " << q.max_wall_distance.value << " from the wall";
+    }
+    out << "\n";
+  }
+  out.precision(prec);
+  out.flags(old);
 }
 
 /// \brief Read and check the grid of `cfg`, print a summary on `out`; throws
@@ -64,11 +105,14 @@ inline grid_overview check_grid(const case_config& cfg, std::ostream& out) {
         }
       },
       grid);
+  const grid_quality quality =
+      std::visit([](const auto& gg) { return assess_grid_quality(gg.blocks, gg.patches); }, grid);
   if (!cfg.grid.generator.empty()) {
     out << "grid from generator \"" << cfg.grid.generator << "\": " << g.dim << "D, " << g.n_cells.size()
         << " block" << (g.n_cells.size() == 1 ? "" : "s") << ", " << g.total_cells << " cells\n";
     print_blocks(g, out);
     out << "  " << links / 2 << " interface cell faces matched point by point\n";
+    print_grid_quality(quality, g.dim, out);
     return g;
   }
   if (case_grid_is_cgns(cfg)) {
@@ -77,6 +121,7 @@ inline grid_overview check_grid(const case_config& cfg, std::ostream& out) {
         << std::visit([](const auto& gg) { return gg.patches.size(); }, grid) << " boundary patches\n";
     print_blocks(g, out);
     out << "  " << links / 2 << " interface cell faces matched point by point\n";
+    print_grid_quality(quality, g.dim, out);
     return g;
   }
   g.format = inspect_plot3d(cfg.grid.file).format;
@@ -94,6 +139,7 @@ inline grid_overview check_grid(const case_config& cfg, std::ostream& out) {
   out << "\n";
   print_blocks(g, out);
   out << "  " << links / 2 << " interface cell faces matched point by point\n";
+  print_grid_quality(quality, g.dim, out);
   return g;
 }
 

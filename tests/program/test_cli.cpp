@@ -124,6 +124,23 @@ TEST_CASE("run_cli: exit statuses and messages") {
   CHECK(r.out.find("ok: " + (dir / "closed.toml").string() + " is a valid case") != std::string::npos);
   CHECK(r.out.find("grid " + (dir / "g.xyz").string() + ": 2D, 1 block, 2 cells; PLOT3D formatted multi-block\n"
                    "  block 1: 3 x 2 points, 2 x 1 cells\n") != std::string::npos);
+  // the grid quality lines (mesh/grid_quality.hpp): the same two cells sheared by
+  // atan(1/2) = 26.57 deg, so the j-lines leave the wall at that angle
+  write_text(dir / "sheared.xyz", "1\n3 2\n0 1 2 0.5 1.5 2.5\n0 0 0 1 1 1\n");
+  {
+    std::string text = read_text(dir / "closed.toml");
+    text.replace(text.find("g.xyz"), 5, "sheared.xyz");
+    write_text(dir / "sheared.toml", text);
+  }
+  r = cli({"check", (dir / "sheared.toml").string()});
+  CHECK(r.status == 0);
+  CHECK(r.out.find("  grid quality (face-centre extents; ratios within blocks):\n"
+                   "    cell volumes 1 .. 1 (smallest: block 1, cell (1, 1))\n"
+                   "    smoothness: largest volume ratio of face neighbours 1 (block 1, cell (2, 1), along i)\n"
+                   "    largest aspect ratio 1.118 (block 1, cell (1, 1))\n"
+                   "    largest skew 26.57 deg from orthogonal (block 1, cell (1, 1))\n"
+                   "    wall: 2 faces; grid line off the wall 26.57 deg from the normal on average, 26.57 at most "
+                   "(block 1, cell (1, 1), along j); first cell centres 0.5 .. 0.5 from the wall\n") != std::string::npos);
   r = cli({"check", (dir / "patch.toml").string()});
   CHECK(r.status == 2);
   CHECK(r.err == "squall: error: " + (dir / "patch.toml").string() +
