@@ -200,3 +200,131 @@ TEST_CASE(
   CHECK(mut[B.idx(2, -1)] == doctest::Approx(-mut[B.idx(2, 0)]));
   CHECK(mut[B.idx(2, 0)] < 1e-3 * mu);
 }
+
+// ---- the wake form ----------------------------------------------------------------------
+
+namespace {
+
+/// The wake form by hand for the Gaussian defect u = U (1 - A exp(-(y/b)^2)): |omega| =
+/// |du/dy|, F = y |omega| = 2 U A (y/b)^2 exp(-(y/b)^2) peaks at y_max = b with F_max =
+/// 2 U A / e; u_dif = U A; F_wake = min(b F_max, C_wk b u_dif^2 / F_max) = b U A min(2/e,
+/// C_wk e / 2); mu_t = rho K C_cp F_wake / (1 + 5.5 (C_kleb y / b)^6), rho = 1.
+double gaussian_wake_mut(double y, double U, double A, double b) {
+  const baldwin_lomax_constants k;
+  const double e = std::exp(1.0);
+  const double f_wake = b * U * A * std::min(2.0 / e, k.c_wk * e / 2.0);
+  return k.clauser * k.c_cp * f_wake / (1.0 + 5.5 * std::pow(k.c_kleb * y / b, 6.0));
+}
+
+}  // namespace
+
+TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror plane) and two-sided (O-grid cut)") {
+  const double U = 0.5, A = 0.3, p = 1.0 / (1.4 * 0.25);
+  const auto mu = [](const state<double, 2>&) { return 1e-6; };
+  SUBCASE("one-sided: the symmetry plane behind a plate's trailing edge") {
+    // 4 x 100 uniform cells over [0, 0.04] x [0, 0.5]; jmin: wall on i = 0, 1, symmetry
+    // behind it (the wake centreline), flow along +x
+    const int ni = 4, nj = 100;
+    const double h = 0.005, b = 0.1;
+    block<2> B({ni, nj, 1});
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i <= ni; ++i) B.set_node(i, j, 0, {0.01 * i, h * j});
+    B.compute_metrics();
+    std::vector<bc_patch> patches(2);
+    patches[0].face = patches[1].face = {1, 0};
+    patches[0].cells[0] = {0, 1};
+    patches[1].cells[0] = {2, 3};
+    patches[1].type = bc_type::symmetry;
+    const auto wakes = baldwin_lomax_wakes<2>(B, 0, patches);
+    REQUIRE(wakes.size() == 1);
+    CHECK(!wakes[0].cut);
+    CHECK(wakes[0].along == 0);
+    CHECK(wakes[0].sign == 1);
+    cell_field<double, n_vars<2>> w(B.n_padded(), 1.0);
+    for (int j = -2; j < nj + 2; ++j)
+      for (int i = -2; i < ni + 2; ++i) {
+        const double y = std::fabs((j + 0.5) * h);  // mirror image below the plane
+        w.set(B.idx(i, j), state<double, 2>{1.0, U * (1.0 - A * std::exp(-y * y / (b * b))), 0.0, p});
+      }
+    std::vector<double> mut;
+    baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);  // no wall line reaches these cells
+    double worst = 0.0;
+    int cells = 0;
+    for (int j = 0; j < nj; ++j) {
+      const double y = (j + 0.5) * h;
+      if (y > 3.0 * b) break;
+      worst = std::max(worst, std::fabs(mut[B.idx(3, j)] / gaussian_wake_mut(y, U, A, b) - 1.0));
+      ++cells;
+    }
+    MESSAGE("one-sided wake: " << cells << " cells, worst relative error " << worst);
+    CHECK(cells == 60);
+    CHECK(worst < 0.01);
+    // reversed flow: the plane is then ahead of the wall, not a wake
+    for (int j = -2; j < nj + 2; ++j)
+      for (int i = -2; i < ni + 2; ++i) w(1, B.idx(i, j)) = -w(1, B.idx(i, j));
+    baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);
+    CHECK(mut[B.idx(3, 10)] == 0.0);
+  }
+  SUBCASE("two-sided: the cut of an O-grid, a wider half-wake on one side") {
+    // a ring r in [20, 20.15] (3 cells), the cut at theta = 0 (i = 0 and i = N meet),
+    // cells of arc 0.005 for |s| < 0.6 then growing; a wall at jmin makes the cut a
+    // wake centreline, the flow radial (along the cut, away from the wall) with the
+    // defect of width b0 above the cut (side 1: i near N) and b1 below (side 0)
+    const double R = 20.0, h = 0.005, b0 = 0.1, b1 = 0.15;
+    std::vector<double> s;  // arc stations of one half at r = R, 0 .. pi R
+    for (int m = 0; m <= 120; ++m) s.push_back(h * m);
+    const auto g = detail::gen::geometric_points(h, M_PI * R - 0.6, 80);
+    for (std::size_t m = 1; m < g.size(); ++m) s.push_back(0.6 + g[m]);
+    const int half = int(s.size()) - 1, ni = 2 * half, nj = 3;
+    std::vector<double> th(std::size_t(ni) + 1);
+    for (int i = 0; i <= half; ++i) {
+      th[std::size_t(i)] = s[std::size_t(i)] / R;
+      th[std::size_t(ni - i)] = 2.0 * M_PI - s[std::size_t(i)] / R;
+    }
+    block<2> B({ni, nj, 1});
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i <= ni; ++i) {
+        const double r = R + 0.05 * j, t = th[std::size_t(i % ni)];  // node N repeats node 0
+        B.set_node(i, j, 0, {r * std::cos(t), -r * std::sin(t)});  // clockwise, as ogrid_block
+      }
+    B.compute_metrics();
+    std::vector<bc_patch> patches(2);
+    patches[0].face = {1, 0};
+    patches[1].face = {1, 1};
+    patches[1].type = bc_type::farfield;
+    const auto wakes = baldwin_lomax_wakes<2>(B, 0, patches);
+    REQUIRE(wakes.size() == 1);
+    CHECK(wakes[0].cut);
+    CHECK(wakes[0].patch.face.dir == 0);
+    CHECK(wakes[0].along == 1);
+    auto signed_arc = [&](int i, int j) {  // r theta of the cell centre, theta in (-pi, pi]
+      const auto x = B.cell_centre(((i % ni) + ni) % ni, std::clamp(j, 0, nj - 1));
+      return std::hypot(x[0], x[1]) * std::atan2(x[1], x[0]);
+    };
+    cell_field<double, n_vars<2>> w(B.n_padded(), 1.0);
+    for (int j = -2; j < nj + 2; ++j)
+      for (int i = -2; i < ni + 2; ++i) {
+        const auto x = B.cell_centre(((i % ni) + ni) % ni, std::clamp(j, 0, nj - 1));
+        const double sa = signed_arc(i, j), b = sa > 0.0 ? b0 : b1, r = std::hypot(x[0], x[1]);
+        const double u = U * (1.0 - A * std::exp(-sa * sa / (b * b)));
+        w.set(B.idx(i, j), state<double, 2>{1.0, u * x[0] / r, u * x[1] / r, p});
+      }
+    std::vector<double> mut;
+    baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);
+    // the middle ring (its Green-Gauss stencil is all interior cells), both sides
+    double worst = 0.0;
+    int cells = 0;
+    for (int i = 0; i < ni; ++i) {
+      const double sa = signed_arc(i, 1), b = sa > 0.0 ? b0 : b1;
+      if (std::fabs(sa) > 2.5 * b) continue;
+      worst = std::max(worst, std::fabs(mut[B.idx(i, 1)] / gaussian_wake_mut(std::fabs(sa), U, A, b) - 1.0));
+      ++cells;
+    }
+    MESSAGE("two-sided wake: " << cells << " cells, worst relative error " << worst);
+    CHECK(cells == 50 + 75);  // |s| < 2.5 b on each side
+    CHECK(worst < 0.01);
+    // the halos across the cut hold the other side's cells
+    CHECK(mut[B.idx(-1, 1)] == mut[B.idx(ni - 1, 1)]);
+    CHECK(mut[B.idx(ni, 1)] == mut[B.idx(0, 1)]);
+  }
+}

@@ -159,6 +159,15 @@ class viscous_state {
         m_mut[b].assign(blocks[b].n_padded(), Real(0.0));
       for (const auto& p : patches)
         if (p.type == bc_type::wall) m_walls[std::size_t(p.block)].push_back(p);
+      // wake centrelines (Baldwin-Lomax's wake form); the thin-layer terms also act
+      // across a cut's wake (the i direction of an O-grid), or the wake's eddy
+      // viscosity would only diffuse along it
+      m_wakes.resize(blocks.size());
+      for (std::size_t b = 0; b < blocks.size(); ++b) {
+        m_wakes[b] = baldwin_lomax_wakes<Dim>(blocks[b], int(b), patches);
+        for (const auto& wk : m_wakes[b])
+          if (wk.cut) m_on[b][std::size_t(wk.patch.face.dir)] = true;
+      }
     }
   }
 
@@ -184,7 +193,7 @@ class viscous_state {
     const auto mu = [this](const state<Real, Dim>& ws) { return m_coef.mu<Dim>(ws); };
     const auto one = [&](std::size_t a) {
       const std::size_t b = local ? (*local)[a] : a;
-      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl);
+      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl, m_wakes[b]);
     };
     const std::size_t n = local ? local->size() : blocks.size();
     if (worth_threads(total_cells(blocks)))
@@ -234,6 +243,7 @@ class viscous_state {
   std::vector<std::array<bool, 3>> m_on;
   std::vector<std::vector<Real>> m_mut;
   std::vector<std::vector<bc_patch>> m_walls;  ///< wall patches of each block (turbulent)
+  std::vector<std::vector<baldwin_lomax_wake>> m_wakes;  ///< wake centrelines of each block (turbulent)
   baldwin_lomax_constants m_bl{};
 };
 

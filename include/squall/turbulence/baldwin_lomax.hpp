@@ -16,17 +16,33 @@
 /// to the first point where it exceeds the outer one (the crossover), the outer value
 /// beyond. Constants kappa = 0.4, A+ = 26, K = 0.0168, C_cp = 1.6, C_kleb = 0.3,
 /// C_wk = 0.25. Fully turbulent: the original's transition switch (C_mutm) is not
-/// applied. A cell on lines from several walls takes the value from the nearest wall;
-/// cells on no wall line (a wake block, the wake behind a plate) get mu_t = 0 (the
-/// original's wake form is not implemented). Lines stay inside one block.
+/// applied. A cell on lines from several walls takes the value from the nearest wall.
+///
+/// Wakes (the paper's wake form: in wakes the exponential term of F is zero and u_dif
+/// = u_max - u_min, u_min being zero only for boundary layers; Baldwin & Lomax 1978,
+/// also Cebeci, Computational Fluid Dynamics for Engineers, Eq. 3.2.12): on the lines
+/// crossing a wake centreline (baldwin_lomax_wake: a symmetry plane continuing a wall,
+/// the plate's wake; the cut of an O-grid, whose i-lines cross the wake behind the
+/// trailing edge), with y the distance from the centreline face,
+///   F(y) = y |omega|, F_max, y_max as above, u_dif = max speed - min speed,
+///   mu_t = rho K C_cp F_wake F_kleb(y), no inner layer,
+/// each half of a two-sided (cut) wake with its own F_max, y_max and max speed. A wake
+/// line stops at the first cell nearer a wall than the centreline; a cell on wall and
+/// wake lines takes the nearer origin's value (the wall-to-wake blend at the trailing
+/// edge). Lines stay inside one block: a wake between two blocks (the wing-plane sheet
+/// behind the SST grid's wing, a C-grid split at the cut) is not joined, and a wake
+/// block without a wall gets mu_t = 0; none of the 2D viscous test grids (O-grid
+/// airfoils, the one-block plate) has that layout.
 ///
 /// Complex-step safety: every decision (the F_max search, the crossover, the minimum
 /// in F_wake, which wall is nearest) is taken on real parts and the chosen values carry
 /// their imaginary parts; exp and sqrt are analytic where they are evaluated.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
+#include <utility>
 #include <vector>
 
 #include "squall/core/scalar.hpp"
@@ -49,10 +65,112 @@ struct baldwin_lomax_constants {
   double c_wk = 0.25;
 };
 
+/// \brief A wake centreline of a block for the wake form of Baldwin-Lomax: the block
+/// face (part) the lines crossing the wake start from, the lines running normal to it.
+///  - one-sided (cut = false): a symmetry patch on the face of a wall patch, next to it:
+///    the mirror plane of a plate's or symmetric body's wake (flat_plate_grid);
+///  - two-sided (cut = true): the block's two faces of direction face.dir coincide cell
+///    by cell, the O-grid cut of ogrid_block; the line from side 0 and the one from
+///    side 1 at the same tangential indices are the two halves of one profile.
+/// The wake is downstream of the wall along index direction `along` (sign `sign`): from
+/// the wall's edge into the symmetry patch, or away from the wall along the cut. Only
+/// when the flow goes that way (checked on every evaluation) is the wake form used, so
+/// the mirror plane ahead of a plate's leading edge (or a cut ahead of a blunt body)
+/// keeps mu_t = 0.
+struct baldwin_lomax_wake {
+  bc_patch patch;  ///< the centreline face (side 0 of the cut when cut)
+  bool cut = false;
+  int along = 0;
+  int sign = 1;
+};
+
+/// \brief The wake centrelines of block b (see baldwin_lomax_wake) among its patches.
+template <int Dim, class Real>
+std::vector<baldwin_lomax_wake> baldwin_lomax_wakes(const block<Dim, Real>& B, int b,
+                                                   const std::vector<bc_patch>& patches) {
+  const auto n = B.n_cells();
+  auto range = [&](const bc_patch& p, int q) {  // cell range of tangential slot q
+    const int t = tangential_dirs(p.face.dir)[std::size_t(q)];
+    if (t >= Dim) return std::array<int, 2>{0, 0};
+    const auto& r = p.cells[std::size_t(q)];
+    return r[1] < r[0] ? std::array<int, 2>{0, n[t] - 1} : r;
+  };
+  std::vector<baldwin_lomax_wake> out;
+  std::vector<const bc_patch*> walls;
+  for (const auto& p : patches)
+    if (p.block == b && p.type == bc_type::wall) walls.push_back(&p);
+  if (walls.empty()) return out;
+  // one-sided: a symmetry patch continuing a wall on the same face
+  for (const auto& p : patches) {
+    if (p.block != b || p.type != bc_type::symmetry) continue;
+    for (const bc_patch* q : walls) {
+      if (!(q->face == p.face)) continue;
+      for (int a = 0; a < Dim - 1; ++a) {
+        const int o = 1 - a;  // the other tangential slot (3D) must overlap
+        const auto pa = range(p, a), qa = range(*q, a), po = range(p, o), qo = range(*q, o);
+        if (po[0] > qo[1] || qo[0] > po[1]) continue;
+        const int t = tangential_dirs(p.face.dir)[std::size_t(a)];
+        if (pa[0] == qa[1] + 1) out.push_back({p, false, t, 1});
+        if (pa[1] == qa[0] - 1) out.push_back({p, false, t, -1});
+      }
+    }
+  }
+  // two-sided: a face pair of the block that coincides (an O-grid cut), away from a
+  // wall on another face
+  for (int d = 0; d < Dim; ++d) {
+    const bc_patch* w = nullptr;
+    for (const bc_patch* q : walls)
+      if (q->face.dir != d) w = q;
+    if (!w) continue;
+    double scale = 0.0, worst = 0.0;
+    const auto t = tangential_dirs(d);
+    const int nb = Dim == 3 ? n[t[1]] : 1;
+    for (int bb = 0; bb < nb; ++bb)
+      for (int aa = 0; aa < n[t[0]]; ++aa) {
+        std::array<int, 3> f0{0, 0, 0};
+        f0[t[0]] = aa;
+        if (Dim == 3) f0[t[1]] = bb;
+        std::array<int, 3> f1 = f0;
+        f1[d] = n[d];
+        const auto x0 = B.face_centre(d, f0[0], f0[1], f0[2]);
+        const auto x1 = B.face_centre(d, f1[0], f1[1], f1[2]);
+        const auto xc = B.cell_centre(f0[0], f0[1], f0[2]);
+        for (int e = 0; e < Dim; ++e) {
+          worst = std::max(worst, std::fabs(to_double(x0[e]) - to_double(x1[e])));
+          scale = std::max(scale, std::fabs(to_double(x0[e]) - to_double(xc[e])));
+        }
+      }
+    if (!(worst <= 1e-9 * scale)) continue;
+    bc_patch f;
+    f.block = b;
+    f.face = {d, 0};
+    f.type = bc_type::symmetry;  // unused: only the face and the cell range matter
+    out.push_back({f, true, w->face.dir, w->face.side == 0 ? 1 : -1});
+  }
+  return out;
+}
+
 namespace detail::bl {
 
 inline double exp_(double x) { return std::exp(x); }
 inline std::complex<double> exp_(const std::complex<double>& x) { return std::exp(x); }
+
+/// (y_max, F_max): the vertex of the parabola through the largest F (at m) and its two
+/// neighbours, y_max to second order instead of to the nearest cell centre; the cell
+/// values where the three are not concave or m is an end of the line.
+template <class Real>
+std::pair<Real, Real> peak(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
+  if (m > 0 && m + 1 < y.size()) {
+    const Real y0 = y[m - 1], y1 = y[m], y2 = y[m + 1];
+    const Real d01 = (F[m] - F[m - 1]) / (y1 - y0);
+    const Real a = ((F[m + 1] - F[m]) / (y2 - y1) - d01) / (y2 - y0);
+    if (less(a, Real(0.0))) {
+      const Real ys = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
+      return {ys, F[m - 1] + d01 * (ys - y0) + a * (ys - y0) * (ys - y1)};
+    }
+  }
+  return {y[m], F[m]};
+}
 
 }  // namespace detail::bl
 
@@ -97,7 +215,8 @@ void vorticity_magnitude(const block<Dim, Real>& B, const cell_field<Real, n_var
 template <int Dim, class Real, class MuFn>
 void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls,
                    const cell_field<Real, n_vars<Dim>>& w, MuFn&& mu, std::vector<Real>& mut,
-                   const baldwin_lomax_constants& k = {}) {
+                   const baldwin_lomax_constants& k = {},
+                   const std::vector<baldwin_lomax_wake>& wakes = {}) {
   const std::size_t np = B.n_padded();
   mut.assign(np, Real(0.0));
   std::vector<double> dist(np, 1e300);  // distance of the wall that set mut (real part)
@@ -159,21 +278,8 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         if (greater(F[m], F[m_max])) m_max = m;
         u_dif = max(u_dif, speed[m]);
       }
-      Real y_max = y[m_max];
-      Real f_max = F[m_max];
+      const auto [y_max, f_max] = detail::bl::peak(y, F, m_max);
       if (!(to_double(f_max) > 0.0)) return;  // no shear on this line: mu_t stays 0
-      // the vertex of the parabola through the largest F and its two neighbours: y_max
-      // to second order instead of to the nearest cell centre
-      if (m_max > 0 && m_max + 1 < y.size()) {
-        const Real y0 = y[m_max - 1], y1 = y[m_max], y2 = y[m_max + 1];
-        const Real d01 = (F[m_max] - F[m_max - 1]) / (y1 - y0);
-        const Real a = ((F[m_max + 1] - F[m_max]) / (y2 - y1) - d01) / (y2 - y0);
-        if (less(a, Real(0.0))) {
-          const Real ys = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
-          f_max = F[m_max - 1] + d01 * (ys - y0) + a * (ys - y0) * (ys - y1);
-          y_max = ys;
-        }
-      }
       const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
       bool outer = false;
       for (std::size_t m = 0; m < y.size(); ++m) {
@@ -190,6 +296,104 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         }
       }
     });
+  }
+  // wakes (Baldwin & Lomax 1978, outer formulation in wakes): on the lines crossing a
+  // wake centreline, y from the centreline face, F(y) = y |omega| (the exponential
+  // damping term set to zero), u_dif = max speed - min speed of the profile (the min no
+  // longer zero), mu_t = rho K C_cp F_wake F_kleb(y) with F_wake and F_kleb as for a
+  // wall. Choices (the paper leaves them open): no inner layer (no wall, no law of the
+  // wall); each side of a two-sided wake (cut) is one half-profile with its own F_max,
+  // y_max and max speed (the halves continue the two boundary layers leaving the
+  // trailing edge), the min speed taken over both halves; y from the cut face, not from
+  // the min-speed point (they part by a few cells at incidence at most); a line stops at
+  // the first cell nearer a wall (along that wall's line) than to the centreline, and a
+  // cell on both keeps the nearer origin's value, so wall and wake values meet on the
+  // cells equidistant from both (near the trailing edge the wall value holds out to
+  // about the trailing-edge cell size).
+  if (!wakes.empty()) {
+    const std::vector<double> dwall = dist;
+    std::vector<Real> ys, Fs, rhos, sps;
+    std::vector<std::ptrdiff_t> cs;
+    std::array<std::size_t, 3> start{};  // first index of each half in the arrays
+    for (const auto& wk : wakes) {
+      // the flow must leave the wall's edge along the centreline (real parts)
+      double go = 0.0;
+      for_each_patch_cell(B, wk.patch, [&](const std::array<int, 3>& c, const std::array<int, 3>&) {
+        std::array<int, 3> c2 = c;
+        c2[wk.along] = std::clamp(c[wk.along] + wk.sign, 0, n[wk.along] - 1);
+        const auto x1 = B.cell_centre(c[0], c[1], c[2]), x2 = B.cell_centre(c2[0], c2[1], c2[2]);
+        for (int e = 0; e < Dim; ++e) go += to_double(w(1 + e, B.idx(c))) * to_double(x2[e] - x1[e]);
+      });
+      if (!(go > 0.0)) continue;
+      const int d = wk.patch.face.dir;
+      for_each_patch_cell(B, wk.patch, [&](const std::array<int, 3>& c0, const std::array<int, 3>& fc0) {
+        ys.clear();
+        Fs.clear();
+        rhos.clear();
+        sps.clear();
+        cs.clear();
+        // one half: the cells from the face (side) inwards, y from its centre
+        // the halves of a cut share the line: each takes at most half the cells
+        auto half = [&](std::array<int, 3> c, std::array<int, 3> fc, int side) {
+          const int out = side == 0 ? -1 : 1;
+          const auto xf = B.face_centre(d, fc[0], fc[1], fc[2]);
+          const int len = !wk.cut ? n[d] : side == 0 ? n[d] / 2 : n[d] - n[d] / 2;
+          for (int m = 0; m < len; ++m, c[d] -= out) {
+            const std::ptrdiff_t pm = B.idx(c);
+            const auto xc = B.cell_centre(c[0], c[1], c[2]);
+            Real y2(0.0), sp(0.0);
+            for (int e = 0; e < Dim; ++e) {
+              y2 += (xc[e] - xf[e]) * (xc[e] - xf[e]);
+              sp += w(1 + e, pm) * w(1 + e, pm);
+            }
+            const Real ym = sqrt(y2);
+            if (!(to_double(ym) < dwall[std::size_t(pm)])) break;  // a wall is nearer
+            ys.push_back(ym);
+            Fs.push_back(ym * om[std::size_t(pm)]);
+            rhos.push_back(w(0, pm));
+            sps.push_back(sqrt(sp));
+            cs.push_back(pm);
+          }
+        };
+        start[0] = 0;
+        half(c0, fc0, 0);
+        start[1] = ys.size();
+        if (wk.cut) {
+          std::array<int, 3> c1 = c0, f1 = fc0;
+          c1[d] = n[d] - 1;
+          f1[d] = n[d];
+          half(c1, f1, 1);
+        }
+        start[2] = ys.size();
+        if (ys.empty()) return;
+        Real u_min = sps[0];
+        for (const Real& v : sps) u_min = min(u_min, v);
+        for (int h = 0; h < 2; ++h) {
+          const std::size_t a = start[std::size_t(h)], e = start[std::size_t(h) + 1];
+          if (a == e) continue;
+          const std::vector<Real> yh(ys.begin() + std::ptrdiff_t(a), ys.begin() + std::ptrdiff_t(e));
+          const std::vector<Real> Fh(Fs.begin() + std::ptrdiff_t(a), Fs.begin() + std::ptrdiff_t(e));
+          std::size_t m_max = 0;
+          Real u_max = sps[a];
+          for (std::size_t m = 0; m < yh.size(); ++m) {
+            if (greater(Fh[m], Fh[m_max])) m_max = m;
+            u_max = max(u_max, sps[a + m]);
+          }
+          const auto [y_max, f_max] = detail::bl::peak(yh, Fh, m_max);
+          if (!(to_double(f_max) > 0.0)) continue;
+          const Real u_dif = u_max - u_min;
+          const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
+          for (std::size_t m = 0; m < yh.size(); ++m) {
+            const std::size_t pm = std::size_t(cs[a + m]);
+            const double yd = to_double(yh[m]);
+            if (!(yd < dist[pm])) continue;
+            const Real r6 = pow(Real(k.c_kleb) * yh[m] / y_max, 6.0);
+            dist[pm] = yd;
+            mut[pm] = rhos[a + m] * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
+          }
+        }
+      });
+    }
   }
   // halos: copies of the adjacent interior cells, then minus them behind walls
   const int nk = Dim == 3 ? n[2] : 1;
@@ -209,6 +413,20 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
             mut[i1 + 2 * s] = mut[i2];
           }
     }
+  // across a cut the halos are the cells on the other side (the face mean of mu_t is
+  // then the same from both sides)
+  for (const auto& wk : wakes) {
+    if (!wk.cut) continue;
+    const int d = wk.patch.face.dir;
+    const std::ptrdiff_t s = B.stride(d), span = std::ptrdiff_t(n[d]) * s;
+    for_each_patch_cell(B, wk.patch, [&](const std::array<int, 3>& c, const std::array<int, 3>&) {
+      const std::ptrdiff_t i0 = B.idx(c);  // side 0's first cell; side 1's last is i0 + span - s
+      for (std::ptrdiff_t g = 1; g <= 2; ++g) {
+        mut[std::size_t(i0 - g * s)] = mut[std::size_t(i0 + span - g * s)];
+        mut[std::size_t(i0 + span + (g - 1) * s)] = mut[std::size_t(i0 + (g - 1) * s)];
+      }
+    });
+  }
   for (const auto& p : walls) {
     const int d = p.face.dir;
     const int out = p.face.side == 0 ? -1 : 1;
