@@ -422,10 +422,11 @@ TEST_CASE("compressible Couette flow in 3D equals the 2D solution") {
 #include "viscous_plate_residual.hpp"
 
 TEST_CASE("viscous residual and wall shear: complex step equals finite differences") {
-  // a wall cell (first plate column, first row) and one above it, each variable; the
+  // a wall cell (first plate column, first row), one above it and one in the wake
+  // behind the plate (on a line of Baldwin-Lomax's wake form), each variable; the
   // turbulent model adds the Baldwin-Lomax eddy viscosity to the path
   for (auto model : {viscous_model::laminar, viscous_model::turbulent})
-    for (auto [i0, j0] : {std::pair{3, 0}, std::pair{5, 1}})
+    for (auto [i0, j0] : {std::pair{3, 0}, std::pair{5, 1}, std::pair{10, 1}})
       for (int v0 = 0; v0 < 4; ++v0) {
         CAPTURE(int(model));
         CAPTURE(i0);
@@ -437,6 +438,12 @@ TEST_CASE("viscous residual and wall shear: complex step equals finite differenc
   const auto [r1, cd1] = plate_residual<double>(0, 0, 0, 0.0, viscous_model::laminar);
   const auto [r2, cd2] = plate_residual<double>(0, 0, 0, 0.0, viscous_model::turbulent);
   CHECK(cd1 > cd0 + 1e-3);
+  // the wake cell's line is a wake line (symmetry plane behind the trailing edge, i >= 9)
+  plate_residual<double>(0, 0, 0, 0.0, viscous_model::turbulent, viscous_terms::thin_layer, 0.0,
+                         [](const euler_solver<2>& s) {
+                           const auto& mut = *s.viscous().eddy_viscosity(0);
+                           CHECK(mut[std::size_t(s.blocks()[0].idx(10, 1))] > 1e-4);
+                         });
   double diff = 0.0;
   for (std::size_t k = 0; k < r1.size(); ++k) diff = std::max(diff, std::fabs(r2[k] - r1[k]));
   CHECK(diff > 1e-6);

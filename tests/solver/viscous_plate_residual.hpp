@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -20,11 +21,13 @@ namespace squall::test {
 
 /// \brief Residual and CD on a 12 x 6 plate grid (nodes sheared by x += shear y +
 /// 0.05 sin(3 x) y when shear != 0), laminar or turbulent with the given viscous terms,
-/// the state of cell (i0, j0), variable v0, moved by dx.
+/// the state of cell (i0, j0), variable v0, moved by dx; inspect (when given) sees the
+/// solver after the residual.
 template <class Real>
 std::pair<std::vector<Real>, Real> plate_residual(int i0, int j0, int v0, Real dx, viscous_model model,
                                                   viscous_terms terms = viscous_terms::thin_layer,
-                                                  double shear = 0.0) {
+                                                  double shear = 0.0,
+                                                  const std::function<void(const euler_solver<2, Real>&)>& inspect = {}) {
   flat_plate_spec sp;
   sp.n_upstream = 3;
   sp.n_plate = 6;
@@ -61,6 +64,7 @@ std::pair<std::vector<Real>, Real> plate_residual(int i0, int j0, int v0, Real d
     s.q(0).set(p, gas.to_conservative<2>(w));
   });
   s.residual();
+  if (inspect) inspect(s);
   std::vector<Real> r(s.r(0).raw().begin(), s.r(0).raw().end());
   reference_values<2> ref;
   return {r, s.forces(ref, true).CD};
