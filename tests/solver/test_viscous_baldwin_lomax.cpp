@@ -219,13 +219,13 @@ double gaussian_wake_mut(double y, double U, double A, double b) {
 }  // namespace
 
 TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror plane) and two-sided (O-grid cut)") {
-  const double U = 0.5, A = 0.3, p = 1.0 / (1.4 * 0.25);
+  const double p = 1.0 / (1.4 * 0.25);
   const auto mu = [](const state<double, 2>&) { return 1e-6; };
   SUBCASE("one-sided: the symmetry plane behind a plate's trailing edge") {
     // 4 x 100 uniform cells over [0, 0.04] x [0, 0.5]; jmin: wall on i = 0, 1, symmetry
     // behind it (the wake centreline), flow along +x
     const int ni = 4, nj = 100;
-    const double h = 0.005, b = 0.1;
+    const double h = 0.005, b = 0.1, U = 0.5, A = 0.3;
     block<2> B({ni, nj, 1});
     for (int j = 0; j <= nj; ++j)
       for (int i = 0; i <= ni; ++i) B.set_node(i, j, 0, {0.01 * i, h * j});
@@ -265,12 +265,19 @@ TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror p
     baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);
     CHECK(mut[B.idx(3, 10)] == 0.0);
   }
-  SUBCASE("two-sided: the cut of an O-grid, a wider half-wake on one side") {
-    // a ring r in [20, 20.15] (3 cells), the cut at theta = 0 (i = 0 and i = N meet),
-    // cells of arc 0.005 for |s| < 0.6 then growing; a wall at jmin makes the cut a
-    // wake centreline, the flow radial (along the cut, away from the wall) with the
-    // defect of width b0 above the cut (side 1: i near N) and b1 below (side 0)
-    const double R = 20.0, h = 0.005, b0 = 0.1, b1 = 0.15;
+  SUBCASE("two-sided: the cut of an O-grid, a deeper, wider defect on one side") {
+    // an O-grid ring: a wall circle r = 20, one radial cell to r = 30, then 2 cells to
+    // 30.1; the cut at theta = 0 (i = 0 and i = N meet), cells of arc 0.005 (at the
+    // middle ring, r_c = 30.025) for |s| < 0.6 then growing. The wall makes the cut a
+    // wake centreline and, 10 away, bounds the wake lines (the far side of the ring,
+    // where the two outer streams meet, is off them). Flow radial (along the cut, away
+    // from the wall), a function of the arc s = r_c theta only: u_c + dU (1 - exp(-(s /
+    // b)^2)), dU = 0.15, b = 0.1 above (outer stream 0.5), dU = 0.3375, b = 0.15 below
+    // (0.6875; the same curvature at the centre, so the slowest point is on the cut).
+    // |omega| = r_c / r |du/ds|; the joined profile's F_max and u_dif are the lower
+    // half's, y = |s| on both sides; the wall lines carry no shear (mu_t 0).
+    const double R = 30.025, h = 0.005, u_c = 0.35;
+    const double dU[2] = {0.15, 0.3375}, bw[2] = {0.1, 0.15};  // above, below
     std::vector<double> s;  // arc stations of one half at r = R, 0 .. pi R
     for (int m = 0; m <= 120; ++m) s.push_back(h * m);
     const auto g = detail::gen::geometric_points(h, M_PI * R - 0.6, 80);
@@ -284,7 +291,7 @@ TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror p
     block<2> B({ni, nj, 1});
     for (int j = 0; j <= nj; ++j)
       for (int i = 0; i <= ni; ++i) {
-        const double r = R + 0.05 * j, t = th[std::size_t(i % ni)];  // node N repeats node 0
+        const double r = j == 0 ? 20.0 : 29.95 + 0.05 * j, t = th[std::size_t(i % ni)];  // node N repeats node 0
         B.set_node(i, j, 0, {r * std::cos(t), -r * std::sin(t)});  // clockwise, as ogrid_block
       }
     B.compute_metrics();
@@ -297,32 +304,36 @@ TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror p
     CHECK(wakes[0].cut);
     CHECK(wakes[0].patch.face.dir == 0);
     CHECK(wakes[0].along == 1);
-    auto signed_arc = [&](int i, int j) {  // r theta of the cell centre, theta in (-pi, pi]
+    auto signed_arc = [&](int i, int j) {  // r_c theta of the cell centre, theta in (-pi, pi]
       const auto x = B.cell_centre(((i % ni) + ni) % ni, std::clamp(j, 0, nj - 1));
-      return std::hypot(x[0], x[1]) * std::atan2(x[1], x[0]);
+      return R * std::atan2(x[1], x[0]);
     };
     cell_field<double, n_vars<2>> w(B.n_padded(), 1.0);
     for (int j = -2; j < nj + 2; ++j)
       for (int i = -2; i < ni + 2; ++i) {
         const auto x = B.cell_centre(((i % ni) + ni) % ni, std::clamp(j, 0, nj - 1));
-        const double sa = signed_arc(i, j), b = sa > 0.0 ? b0 : b1, r = std::hypot(x[0], x[1]);
-        const double u = U * (1.0 - A * std::exp(-sa * sa / (b * b)));
+        const double sa = signed_arc(i, j), r = std::hypot(x[0], x[1]);
+        const int side = sa > 0.0 ? 0 : 1;
+        const double u = u_c + dU[side] * (1.0 - std::exp(-sa * sa / (bw[side] * bw[side])));
         w.set(B.idx(i, j), state<double, 2>{1.0, u * x[0] / r, u * x[1] / r, p});
       }
     std::vector<double> mut;
-    baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);
+    baldwin_lomax<2>(B, {patches[0]}, w, mu, mut, {}, wakes);
     // the middle ring (its Green-Gauss stencil is all interior cells), both sides
     double worst = 0.0;
     int cells = 0;
     for (int i = 0; i < ni; ++i) {
-      const double sa = signed_arc(i, 1), b = sa > 0.0 ? b0 : b1;
-      if (std::fabs(sa) > 2.5 * b) continue;
-      worst = std::max(worst, std::fabs(mut[B.idx(i, 1)] / gaussian_wake_mut(std::fabs(sa), U, A, b) - 1.0));
+      const double sa = signed_arc(i, 1);
+      if (std::fabs(sa) > 2.5 * bw[1]) continue;
+      const double expect = gaussian_wake_mut(std::fabs(sa), dU[1], 1.0, bw[1]);
+      worst = std::max(worst, std::fabs(mut[B.idx(i, 1)] / expect - 1.0));
       ++cells;
     }
     MESSAGE("two-sided wake: " << cells << " cells, worst relative error " << worst);
-    CHECK(cells == 50 + 75);  // |s| < 2.5 b on each side
+    CHECK(cells == 75 + 75);  // |s| < 2.5 b on each side
     CHECK(worst < 0.01);
+    // the wake lines end where the wall is nearer: the far side keeps the (zero) wall value
+    CHECK(mut[B.idx(half, 1)] == 0.0);
     // the halos across the cut hold the other side's cells
     CHECK(mut[B.idx(-1, 1)] == mut[B.idx(ni - 1, 1)]);
     CHECK(mut[B.idx(ni, 1)] == mut[B.idx(0, 1)]);

@@ -23,19 +23,22 @@
 /// also Cebeci, Computational Fluid Dynamics for Engineers, Eq. 3.2.12): on the lines
 /// crossing a wake centreline (baldwin_lomax_wake: a symmetry plane continuing a wall,
 /// the plate's wake; the cut of an O-grid, whose i-lines cross the wake behind the
-/// trailing edge), with y the distance from the centreline face,
+/// trailing edge, both halves joined into one profile), with y the distance from the
+/// centre (the plane, or the minimum-speed point of the joined line),
 ///   F(y) = y |omega|, F_max, y_max as above, u_dif = max speed - min speed,
-///   mu_t = rho K C_cp F_wake F_kleb(y), no inner layer,
-/// each half of a two-sided (cut) wake with its own F_max, y_max and max speed. A wake
-/// line stops at the first cell nearer a wall than the centreline; a cell on wall and
-/// wake lines takes the nearer origin's value (the wall-to-wake blend at the trailing
-/// edge). Lines stay inside one block: a wake between two blocks (the wing-plane sheet
-/// behind the SST grid's wing, a C-grid split at the cut) is not joined, and a wake
-/// block without a wall gets mu_t = 0; none of the 2D viscous test grids (O-grid
-/// airfoils, the one-block plate) has that layout.
+///   mu_t = rho K C_cp F_wake F_kleb(y), no inner layer.
+/// A wake line stops at the first cell nearer a wall than the centreline; a cell on
+/// wall and wake lines takes the nearer origin's value (the wall-to-wake blend at the
+/// trailing edge). The thin-layer terms also act across a cut (viscous_state). Lines
+/// stay inside one block: a wake between two blocks (the wing-plane sheet behind the
+/// SST grid's wing, a C-grid split at the cut) is not joined, a one-block C-grid's cut
+/// (two parts of one face) is not found, and a wake block without a wall gets
+/// mu_t = 0; the 2D viscous test grids (the one-block O-grid airfoils and plate) have
+/// none of these layouts.
 ///
 /// Complex-step safety: every decision (the F_max search, the crossover, the minimum
-/// in F_wake, which wall is nearest) is taken on real parts and the chosen values carry
+/// in F_wake, which wall is nearest, where a wake line stops, its slowest cell, whether
+/// the flow leaves along a centreline) is taken on real parts and the chosen values carry
 /// their imaginary parts; exp and sqrt are analytic where they are evaluated.
 
 #include <algorithm>
@@ -157,10 +160,11 @@ inline std::complex<double> exp_(const std::complex<double>& x) { return std::ex
 
 /// (y_max, F_max): the vertex of the parabola through the largest F (at m) and its two
 /// neighbours, y_max to second order instead of to the nearest cell centre; the cell
-/// values where the three are not concave or m is an end of the line.
+/// values where the three are not concave, not monotone in y (a wake's centre) or m is
+/// an end of the line.
 template <class Real>
 std::pair<Real, Real> peak(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
-  if (m > 0 && m + 1 < y.size()) {
+  if (m > 0 && m + 1 < y.size() && to_double(y[m] - y[m - 1]) * to_double(y[m + 1] - y[m]) > 0.0) {
     const Real y0 = y[m - 1], y1 = y[m], y2 = y[m + 1];
     const Real d01 = (F[m] - F[m - 1]) / (y1 - y0);
     const Real a = ((F[m + 1] - F[m]) / (y2 - y1) - d01) / (y2 - y0);
@@ -279,7 +283,16 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         u_dif = max(u_dif, speed[m]);
       }
       const auto [y_max, f_max] = detail::bl::peak(y, F, m_max);
-      if (!(to_double(f_max) > 0.0)) return;  // no shear on this line: mu_t stays 0
+      if (!(to_double(f_max) > 0.0)) {  // no shear on this line: mu_t 0 where it is nearest
+        for (std::size_t m = 0; m < y.size(); ++m) {
+          const double yd = to_double(y[m]);
+          if (yd < dist[std::size_t(cells[m])]) {
+            dist[std::size_t(cells[m])] = yd;
+            mut[std::size_t(cells[m])] = Real(0.0);
+          }
+        }
+        return;
+      }
       const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
       bool outer = false;
       for (std::size_t m = 0; m < y.size(); ++m) {
@@ -298,23 +311,26 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
     });
   }
   // wakes (Baldwin & Lomax 1978, outer formulation in wakes): on the lines crossing a
-  // wake centreline, y from the centreline face, F(y) = y |omega| (the exponential
-  // damping term set to zero), u_dif = max speed - min speed of the profile (the min no
-  // longer zero), mu_t = rho K C_cp F_wake F_kleb(y) with F_wake and F_kleb as for a
-  // wall. Choices (the paper leaves them open): no inner layer (no wall, no law of the
-  // wall); each side of a two-sided wake (cut) is one half-profile with its own F_max,
-  // y_max and max speed (the halves continue the two boundary layers leaving the
-  // trailing edge), the min speed taken over both halves; y from the cut face, not from
-  // the min-speed point (they part by a few cells at incidence at most); a line stops at
-  // the first cell nearer a wall (along that wall's line) than to the centreline, and a
-  // cell on both keeps the nearer origin's value, so wall and wake values meet on the
-  // cells equidistant from both (near the trailing edge the wall value holds out to
-  // about the trailing-edge cell size).
+  // wake centreline, y from the centreline, F(y) = y |omega| (the exponential damping
+  // term set to zero), u_dif = max speed - min speed of the profile (the min no longer
+  // zero), mu_t = rho K C_cp F_wake F_kleb(y) with F_wake and F_kleb as for a wall.
+  // Choices (the paper leaves them open):
+  //  - no inner layer (no wall, no law of the wall);
+  //  - a two-sided wake (cut) is one profile: both halves joined across the cut, one
+  //    F_max, y_max and u_dif, y measured from the minimum-speed point (the vertex of
+  //    the parabola through the slowest cell and its neighbours), not from the cut: at
+  //    incidence the wake leaves the O-grid's cut (a chord behind a 10 deg airfoil it
+  //    lies about 0.15 chords off it), and mu_t stays continuous through the centre;
+  //  - one-sided (mirror plane): y from the plane, the centre by symmetry;
+  //  - a line stops at the first cell nearer a wall (along that wall's line) than to
+  //    the centreline face, a half of a cut at half the block; a cell on wall and wake
+  //    lines keeps the nearer origin's value, so wall and wake values meet on the cells
+  //    equidistant from both (at the trailing edge the wall value holds out to about
+  //    the trailing-edge cell size).
   if (!wakes.empty()) {
     const std::vector<double> dwall = dist;
-    std::vector<Real> ys, Fs, rhos, sps;
+    std::vector<Real> ys, sps, yc;
     std::vector<std::ptrdiff_t> cs;
-    std::array<std::size_t, 3> start{};  // first index of each half in the arrays
     for (const auto& wk : wakes) {
       // the flow must leave the wall's edge along the centreline (real parts)
       double go = 0.0;
@@ -328,16 +344,15 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
       const int d = wk.patch.face.dir;
       for_each_patch_cell(B, wk.patch, [&](const std::array<int, 3>& c0, const std::array<int, 3>& fc0) {
         ys.clear();
-        Fs.clear();
-        rhos.clear();
         sps.clear();
         cs.clear();
-        // one half: the cells from the face (side) inwards, y from its centre
-        // the halves of a cut share the line: each takes at most half the cells
+        // one half: the cells from the face (side) inwards, signed distance from the
+        // face centre (side 1 negative, stored far to near so the line runs across)
         auto half = [&](std::array<int, 3> c, std::array<int, 3> fc, int side) {
           const int out = side == 0 ? -1 : 1;
           const auto xf = B.face_centre(d, fc[0], fc[1], fc[2]);
           const int len = !wk.cut ? n[d] : side == 0 ? n[d] / 2 : n[d] - n[d] / 2;
+          const std::size_t first = ys.size();
           for (int m = 0; m < len; ++m, c[d] -= out) {
             const std::ptrdiff_t pm = B.idx(c);
             const auto xc = B.cell_centre(c[0], c[1], c[2]);
@@ -348,49 +363,62 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
             }
             const Real ym = sqrt(y2);
             if (!(to_double(ym) < dwall[std::size_t(pm)])) break;  // a wall is nearer
-            ys.push_back(ym);
-            Fs.push_back(ym * om[std::size_t(pm)]);
-            rhos.push_back(w(0, pm));
+            ys.push_back(side == 0 ? ym : -ym);
             sps.push_back(sqrt(sp));
             cs.push_back(pm);
           }
+          if (side == 1) {
+            std::reverse(ys.begin() + std::ptrdiff_t(first), ys.end());
+            std::reverse(sps.begin() + std::ptrdiff_t(first), sps.end());
+            std::reverse(cs.begin() + std::ptrdiff_t(first), cs.end());
+          }
         };
-        start[0] = 0;
-        half(c0, fc0, 0);
-        start[1] = ys.size();
         if (wk.cut) {
           std::array<int, 3> c1 = c0, f1 = fc0;
           c1[d] = n[d] - 1;
           f1[d] = n[d];
           half(c1, f1, 1);
         }
-        start[2] = ys.size();
-        if (ys.empty()) return;
-        Real u_min = sps[0];
-        for (const Real& v : sps) u_min = min(u_min, v);
-        for (int h = 0; h < 2; ++h) {
-          const std::size_t a = start[std::size_t(h)], e = start[std::size_t(h) + 1];
-          if (a == e) continue;
-          const std::vector<Real> yh(ys.begin() + std::ptrdiff_t(a), ys.begin() + std::ptrdiff_t(e));
-          const std::vector<Real> Fh(Fs.begin() + std::ptrdiff_t(a), Fs.begin() + std::ptrdiff_t(e));
-          std::size_t m_max = 0;
-          Real u_max = sps[a];
-          for (std::size_t m = 0; m < yh.size(); ++m) {
-            if (greater(Fh[m], Fh[m_max])) m_max = m;
-            u_max = max(u_max, sps[a + m]);
+        half(c0, fc0, 0);
+        const std::size_t nl = ys.size();
+        if (nl == 0) return;
+        std::size_t m0 = 0, m_max = 0;
+        Real u_max = sps[0];
+        for (std::size_t m = 0; m < nl; ++m) {
+          if (less(sps[m], sps[m0])) m0 = m;
+          u_max = max(u_max, sps[m]);
+        }
+        Real s0(0.0);  // the centre: the plane, or the minimum-speed point of a cut
+        if (wk.cut) {
+          s0 = ys[m0];
+          if (m0 > 0 && m0 + 1 < nl) {
+            const Real y0 = ys[m0 - 1], y1 = ys[m0], y2 = ys[m0 + 1];
+            const Real d01 = (sps[m0] - sps[m0 - 1]) / (y1 - y0);
+            const Real a = ((sps[m0 + 1] - sps[m0]) / (y2 - y1) - d01) / (y2 - y0);
+            if (greater(a, Real(0.0))) {
+              const Real v = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
+              if (greater(v, y0) && less(v, y2)) s0 = v;
+            }
           }
-          const auto [y_max, f_max] = detail::bl::peak(yh, Fh, m_max);
-          if (!(to_double(f_max) > 0.0)) continue;
-          const Real u_dif = u_max - u_min;
-          const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
-          for (std::size_t m = 0; m < yh.size(); ++m) {
-            const std::size_t pm = std::size_t(cs[a + m]);
-            const double yd = to_double(yh[m]);
-            if (!(yd < dist[pm])) continue;
-            const Real r6 = pow(Real(k.c_kleb) * yh[m] / y_max, 6.0);
-            dist[pm] = yd;
-            mut[pm] = rhos[a + m] * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
-          }
+        }
+        yc.resize(nl);
+        F.resize(nl);  // the wall pass's buffer
+        for (std::size_t m = 0; m < nl; ++m) {
+          yc[m] = abs(ys[m] - s0);
+          F[m] = yc[m] * om[std::size_t(cs[m])];
+          if (greater(F[m], F[m_max])) m_max = m;
+        }
+        const auto [y_max, f_max] = detail::bl::peak(yc, F, m_max);
+        if (!(to_double(f_max) > 0.0)) return;
+        const Real u_dif = u_max - sps[m0];
+        const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
+        for (std::size_t m = 0; m < nl; ++m) {
+          const std::size_t pm = std::size_t(cs[m]);
+          const double yd = to_double(yc[m]);
+          if (!(yd < dist[pm])) continue;
+          const Real r6 = pow(Real(k.c_kleb) * yc[m] / y_max, 6.0);
+          dist[pm] = yd;
+          mut[pm] = w(0, cs[m]) * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
         }
       });
     }
