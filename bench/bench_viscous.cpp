@@ -8,7 +8,9 @@
 /// vector has all components; far field on the other faces; M 0.5, Re 1e6 per unit
 /// length, third-order modified HLLEW; the state is a boundary layer u = tanh(y / 0.05)
 /// U_inf so the viscous fluxes and the eddy viscosity do real work. Counter us_per_cell
-/// as in bench_lusgs.cpp (the console's "0.9s" means 0.9 us per cell).
+/// as in bench_lusgs.cpp (the console's "0.9s" means 0.9 us per cell). The naca_*
+/// cases: the Ladson O-grid, iterations and the Baldwin-Lomax evaluation with and
+/// without its wake lines.
 
 #include <benchmark/benchmark.h>
 
@@ -86,8 +88,70 @@ void viscous_iteration_baldwin_lomax_full(benchmark::State& st) {
   run(st, viscous_model::turbulent, viscous_terms::full);
 }
 
+// The NACA 0012 O-grid of the Ladson validation (192 x 96, first cell 5e-6 chords, M
+// 0.15, Re 6e6, alpha 4.06 deg) after 300 iterations from the free stream (boundary
+// layers and a wake started): one iteration, Euler and Baldwin-Lomax (its O-grid cut
+// adds the wake form and the thin-layer terms across the cut), and the Baldwin-Lomax
+// evaluation alone with and without the wake lines.
+euler_solver<2> make_naca_solver(viscous_model model) {
+  naca_ogrid_spec sp;
+  sp.n_around = 192;
+  sp.n_normal = 96;
+  sp.first_cell = 5e-6;
+  sp.farfield = 100.0;
+  const auto g = naca4_ogrid(naca4::from_digits("0012"), sp);
+  steady_settings st;
+  st.cfl = 1e3;
+  st.cfl_start = 2.0;
+  st.cfl_ramp_iterations = 300;
+  discretisation disc;
+  disc.low_mach_fix = true;
+  euler_solver<2> s(g.blocks, g.patches, freestream<double, 2>{0.15, 4.06 * M_PI / 180.0}, disc, st);
+  viscous_settings vs;
+  vs.model = model;
+  vs.reynolds = 6e6;
+  s.set_viscous(vs);
+  for (int it = 0; it < 300; ++it) s.iterate();
+  return s;
+}
+
+void naca_iteration(benchmark::State& st, viscous_model model) {
+  auto s = make_naca_solver(model);
+  for (auto _ : st) {
+    double res = s.iterate();
+    benchmark::DoNotOptimize(res);
+  }
+  set_counters(st, s.n_cells());
+}
+void naca_iteration_euler(benchmark::State& st) { naca_iteration(st, viscous_model::none); }
+void naca_iteration_baldwin_lomax(benchmark::State& st) { naca_iteration(st, viscous_model::turbulent); }
+
+void naca_baldwin_lomax(benchmark::State& st, bool wake_lines) {
+  auto s = make_naca_solver(viscous_model::turbulent);
+  const auto& B = s.blocks()[0];
+  std::vector<bc_patch> walls;
+  for (const auto& p : s.patches())
+    if (p.type == bc_type::wall) walls.push_back(p);
+  const auto wakes = wake_lines ? baldwin_lomax_wakes<2>(B, 0, s.patches()) : std::vector<baldwin_lomax_wake>{};
+  const auto& c = s.viscous().coefficients();
+  const auto mu = [&](const state<double, 2>& w) { return c.mu<2>(w); };
+  std::vector<double> mut;
+  for (auto _ : st) {
+    baldwin_lomax<2>(B, walls, s.w(0), mu, mut, {}, wakes);
+    benchmark::DoNotOptimize(mut.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, s.n_cells());
+}
+void naca_baldwin_lomax_walls(benchmark::State& st) { naca_baldwin_lomax(st, false); }
+void naca_baldwin_lomax_walls_and_wake(benchmark::State& st) { naca_baldwin_lomax(st, true); }
+
 }  // namespace
 
+BENCHMARK(naca_iteration_euler)->Unit(benchmark::kMillisecond);
+BENCHMARK(naca_iteration_baldwin_lomax)->Unit(benchmark::kMillisecond);
+BENCHMARK(naca_baldwin_lomax_walls)->Unit(benchmark::kMillisecond);
+BENCHMARK(naca_baldwin_lomax_walls_and_wake)->Unit(benchmark::kMillisecond);
 BENCHMARK(viscous_iteration_euler)->Arg(48)->Unit(benchmark::kMillisecond);
 BENCHMARK(viscous_iteration_laminar_thin_layer)->Arg(48)->Unit(benchmark::kMillisecond);
 BENCHMARK(viscous_iteration_laminar_full)->Arg(48)->Unit(benchmark::kMillisecond);

@@ -205,15 +205,27 @@ TEST_CASE(
 
 namespace {
 
-/// The wake form by hand for the Gaussian defect u = U (1 - A exp(-(y/b)^2)): |omega| =
-/// |du/dy|, F = y |omega| = 2 U A (y/b)^2 exp(-(y/b)^2) peaks at y_max = b with F_max =
-/// 2 U A / e; u_dif = U A; F_wake = min(b F_max, C_wk b u_dif^2 / F_max) = b U A min(2/e,
-/// C_wk e / 2); mu_t = rho K C_cp F_wake / (1 + 5.5 (C_kleb y / b)^6), rho = 1.
-double gaussian_wake_mut(double y, double U, double A, double b) {
+/// The wake form by hand for Gaussian defects u = U - dU exp(-(y/b)^2) on each side of
+/// the centre: |omega| = |du/dy| = 2 dU (y / b^2) exp(-(y/b)^2), F = y |omega| peaks at
+/// y = b with 2 dU / e, so the side of the larger dU gives F_max (dU_f, b_f): y_max = b_f,
+/// F_max = 2 dU_f / e, u_dif = dU_f; F_wake = min(y_max F_max, C_wk y_max u_dif^2 /
+/// F_max) = b_f dU_f min(2/e, C_wk e / 2); outer mu_t = rho K C_cp F_wake / (1 + 5.5
+/// (C_kleb y / b_f)^6), inner (kappa y)^2 |omega| (D = 1), rho = 1; the inner value up to
+/// the crossover y_c (the first y where it exceeds the outer). near: within a cell
+/// spacing h of y_c (the discrete crossover may fall on either side).
+struct wake_value {
+  double mut;
+  bool near;
+};
+wake_value gaussian_wake_mut(double y, double dU, double b, double dU_f, double b_f, double h) {
   const baldwin_lomax_constants k;
   const double e = std::exp(1.0);
-  const double f_wake = b * U * A * std::min(2.0 / e, k.c_wk * e / 2.0);
-  return k.clauser * k.c_cp * f_wake / (1.0 + 5.5 * std::pow(k.c_kleb * y / b, 6.0));
+  const double f_wake = b_f * dU_f * std::min(2.0 / e, k.c_wk * e / 2.0);
+  auto outer = [&](double z) { return k.clauser * k.c_cp * f_wake / (1.0 + 5.5 * std::pow(k.c_kleb * z / b_f, 6.0)); };
+  auto inner = [&](double z) { return std::pow(k.kappa * z, 2) * 2.0 * dU * z / (b * b) * std::exp(-z * z / (b * b)); };
+  double yc = 0.0;
+  while (inner(yc) < outer(yc) && yc < 10.0 * b) yc += 1e-5 * b;
+  return {y < yc ? inner(y) : outer(y), std::fabs(y - yc) < h};
 }
 
 }  // namespace
@@ -253,11 +265,13 @@ TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror p
     for (int j = 0; j < nj; ++j) {
       const double y = (j + 0.5) * h;
       if (y > 3.0 * b) break;
-      worst = std::max(worst, std::fabs(mut[B.idx(3, j)] / gaussian_wake_mut(y, U, A, b) - 1.0));
+      const auto ex = gaussian_wake_mut(y, U * A, b, U * A, b, h);
+      if (ex.near) continue;
+      worst = std::max(worst, std::fabs(mut[B.idx(3, j)] / ex.mut - 1.0));
       ++cells;
     }
     MESSAGE("one-sided wake: " << cells << " cells, worst relative error " << worst);
-    CHECK(cells == 60);
+    CHECK(cells >= 56);  // all but the cells at the crossover
     CHECK(worst < 0.01);
     // reversed flow: the plane is then ahead of the wall, not a wake
     for (int j = -2; j < nj + 2; ++j)
@@ -325,12 +339,14 @@ TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror p
     for (int i = 0; i < ni; ++i) {
       const double sa = signed_arc(i, 1);
       if (std::fabs(sa) > 2.5 * bw[1]) continue;
-      const double expect = gaussian_wake_mut(std::fabs(sa), dU[1], 1.0, bw[1]);
-      worst = std::max(worst, std::fabs(mut[B.idx(i, 1)] / expect - 1.0));
+      const int side = sa > 0.0 ? 0 : 1;
+      const auto ex = gaussian_wake_mut(std::fabs(sa), dU[side], bw[side], dU[1], bw[1], h);
+      if (ex.near) continue;
+      worst = std::max(worst, std::fabs(mut[B.idx(i, 1)] / ex.mut - 1.0));
       ++cells;
     }
     MESSAGE("two-sided wake: " << cells << " cells, worst relative error " << worst);
-    CHECK(cells == 75 + 75);  // |s| < 2.5 b on each side
+    CHECK(cells >= 75 + 75 - 6);  // |s| < 2.5 b on each side, but the cells at the crossovers
     CHECK(worst < 0.01);
     // the wake lines end where the wall is nearer: the far side keeps the (zero) wall value
     CHECK(mut[B.idx(half, 1)] == 0.0);

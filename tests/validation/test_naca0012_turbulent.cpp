@@ -21,12 +21,21 @@
 // dissipation, O(1/M) too large at M 0.15, adds spurious pressure drag (the Euler check
 // test_low_mach_euler: 0.0220 -> 0.00157 on 64^2 at alpha 0).
 //
-// Measured with the fix (18 Dec, nice 10 at load average 8-10 on 2 cores: 477 + 540 + 515 s
-// = 25.5 min):
+// Measured with the fix, before the wake form (the wake cells then took the values of
+// the wall lines fanning out of the trailing edge, thin-layer terms along j only; 18
+// Dec, nice 10 at load average 8-10 on 2 cores: 477 + 540 + 515 s = 25.5 min):
 //   alpha  0   : CL -0.00000              CD 0.00820 (Ladson 0.00808, +1.5 %), friction 0.00685
 //   alpha  4.06: CL 0.4561 (0.4348, +4.9 %) CD 0.00902 (0.00838, +7.6 %),  friction 0.00673
 //   alpha 10.13: CL 1.1123 (1.0760, +3.4 %) CD 0.01449 (0.01180, +22.9 %), friction 0.00608
 //   lift slope 0..10 deg 0.1098 / deg against Ladson's 0.1079 (+1.8 %).
+// With Baldwin-Lomax's wake form on the O-grid cut (the i-lines across the wake behind
+// the trailing edge, and the thin-layer terms across the cut; 18 Dec, nice 10 at load
+// average 3-4: 229 + 113 + 105 s):
+//   alpha  0   : CL 0.00002               CD 0.00824 (+2.0 %),  friction 0.00685
+//   alpha  4.06: CL 0.4561 (+4.9 %)       CD 0.00906 (+8.0 %),  friction 0.00673
+//   alpha 10.13: CL 1.1141 (+3.6 %)       CD 0.01459 (+23.7 %), friction 0.00609
+//   lift slope 0..10 deg 0.1100 / deg (+2.0 %): the wake's eddy viscosity adds 0.4 to
+//   0.7 % of drag, all pressure drag (friction unchanged), and 0.2 % of lift at 10 deg.
 // Without the fix (15 Dec): CD +12.1 / +18.5 / +33 %, CL +4.6 / +3.1 %. The fix brings CD
 // within 15 % at 0 and 4 deg; at 10 deg the pressure drag (CD minus friction: 0.0084)
 // still misses, reported, not loosened.

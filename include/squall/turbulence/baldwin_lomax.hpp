@@ -25,8 +25,9 @@
 /// the plate's wake; the cut of an O-grid, whose i-lines cross the wake behind the
 /// trailing edge, both halves joined into one profile), with y the distance from the
 /// centre (the plane, or the minimum-speed point of the joined line),
-///   F(y) = y |omega|, F_max, y_max as above, u_dif = max speed - min speed,
-///   mu_t = rho K C_cp F_wake F_kleb(y), no inner layer.
+///   D = 1 (no wall, no y+): F(y) = y |omega|, inner mu_t = rho (kappa y)^2 |omega|,
+///   u_dif = max speed - min speed, outer and crossover as above (from the centre
+///   outwards on each side).
 /// A wake line stops at the first cell nearer a wall than the centreline; a cell on
 /// wall and wake lines takes the nearer origin's value (the wall-to-wake blend at the
 /// trailing edge). The thin-layer terms also act across a cut (viscous_state). Lines
@@ -66,6 +67,9 @@ struct baldwin_lomax_constants {
   double c_cp = 1.6;
   double c_kleb = 0.3;
   double c_wk = 0.25;
+  /// The wake form on the lines crossing wake centrelines (baldwin_lomax_wake); false:
+  /// mu_t = 0 off the wall lines (the model before the wake form, for comparisons).
+  bool wake_form = true;
 };
 
 /// \brief A wake centreline of a block for the wake form of Baldwin-Lomax: the block
@@ -315,7 +319,11 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   // term set to zero), u_dif = max speed - min speed of the profile (the min no longer
   // zero), mu_t = rho K C_cp F_wake F_kleb(y) with F_wake and F_kleb as for a wall.
   // Choices (the paper leaves them open):
-  //  - no inner layer (no wall, no law of the wall);
+  //  - the two layers as on a wall with D = 1 in both (no wall, so no y+: the paper's
+  //    "exponential term set to zero"), the inner mixing length kappa y from the centre:
+  //    mu_t falls to 0 at the centre of the near wake, where the two sublayers' shear
+  //    still lives, and blends into the wall's inner layer at the trailing edge (the
+  //    outer value alone there raised the plate's c_f at the last station by 47 %);
   //  - a two-sided wake (cut) is one profile: both halves joined across the cut, one
   //    F_max, y_max and u_dif, y measured from the minimum-speed point (the vertex of
   //    the parabola through the slowest cell and its neighbours), not from the cut: at
@@ -327,7 +335,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   //    lines keeps the nearer origin's value, so wall and wake values meet on the cells
   //    equidistant from both (at the trailing edge the wall value holds out to about
   //    the trailing-edge cell size).
-  if (!wakes.empty()) {
+  if (k.wake_form && !wakes.empty()) {
     const std::vector<double> dwall = dist;
     std::vector<Real> ys, sps, yc;
     std::vector<std::ptrdiff_t> cs;
@@ -412,14 +420,29 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         if (!(to_double(f_max) > 0.0)) return;
         const Real u_dif = u_max - sps[m0];
         const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
-        for (std::size_t m = 0; m < nl; ++m) {
+        // the two layers with D = 1, the crossover searched outwards from the centre
+        // on each side (cells from `split` on lie beyond it, those before on the other
+        // side)
+        std::size_t split = 0;
+        while (split < nl && less(ys[split], s0)) ++split;
+        auto layers = [&](std::size_t m, bool& outer) {
           const std::size_t pm = std::size_t(cs[m]);
-          const double yd = to_double(yc[m]);
-          if (!(yd < dist[pm])) continue;
+          const Real rho = w(0, cs[m]);
+          const Real l = Real(k.kappa) * yc[m];
+          const Real inner = rho * l * l * om[pm];
           const Real r6 = pow(Real(k.c_kleb) * yc[m] / y_max, 6.0);
-          dist[pm] = yd;
-          mut[pm] = w(0, cs[m]) * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
-        }
+          const Real outer_v = rho * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
+          if (!outer && greater(inner, outer_v)) outer = true;
+          const double yd = to_double(yc[m]);
+          if (yd < dist[pm]) {
+            dist[pm] = yd;
+            mut[pm] = outer ? outer_v : inner;
+          }
+        };
+        bool outer = false;
+        for (std::size_t m = split; m < nl; ++m) layers(m, outer);
+        outer = false;
+        for (std::size_t m = split; m-- > 0;) layers(m, outer);
       });
     }
   }
