@@ -6,7 +6,11 @@
 /// 5 % band for 4000 < Re_theta < 13000, and u+(y+) at Re_theta near 1e4 against Coles'
 /// law of the wall and wake (flatplate_uplus_yplus_coles_Retheta1e4.csv). TMR has no
 /// Baldwin-Lomax results for this case (flatplate_correlations.md), so the comparison is
-/// with the correlations only.
+/// with the correlations only. The plate ends at the outflow (sp.wake = 0, as TMR's), so
+/// Baldwin-Lomax's wake form does not act here; with a wake region 0.5 long behind the
+/// trailing edge (16 cells, symmetry plane) it changes c_f by less than 0.5 % up to
+/// x = 1.87 and raises it at the last two stations by 1.4 % (x = 1.92) and 16 % (x =
+/// 1.975: 3.32e-3 against 2.86e-3 with mu_t = 0 in the wake, Karman-Schoenherr 2.49e-3).
 
 #include <doctest/doctest.h>
 

@@ -29,13 +29,15 @@
 //   alpha 10.13: CL 1.1123 (1.0760, +3.4 %) CD 0.01449 (0.01180, +22.9 %), friction 0.00608
 //   lift slope 0..10 deg 0.1098 / deg against Ladson's 0.1079 (+1.8 %).
 // With Baldwin-Lomax's wake form on the O-grid cut (the i-lines across the wake behind
-// the trailing edge, and the thin-layer terms across the cut; 18 Dec, nice 10 at load
-// average 3-4: 229 + 113 + 105 s):
-//   alpha  0   : CL 0.00002               CD 0.00824 (+2.0 %),  friction 0.00685
-//   alpha  4.06: CL 0.4561 (+4.9 %)       CD 0.00906 (+8.0 %),  friction 0.00673
-//   alpha 10.13: CL 1.1141 (+3.6 %)       CD 0.01459 (+23.7 %), friction 0.00609
-//   lift slope 0..10 deg 0.1100 / deg (+2.0 %): the wake's eddy viscosity adds 0.4 to
-//   0.7 % of drag, all pressure drag (friction unchanged), and 0.2 % of lift at 10 deg.
+// the trailing edge, both layers with D = 1, and the thin-layer terms across the cut;
+// 18 Dec, nice 10 at load average 2-3: 167 + 89 + 68 s), the numbers of the test now:
+//   alpha  0   : CL 0.00002               CD 0.00822 (+1.8 %),  friction 0.00685
+//   alpha  4.06: CL 0.4560 (+4.9 %)       CD 0.00905 (+8.0 %),  friction 0.00673
+//   alpha 10.13: CL 1.1140 (+3.5 %)       CD 0.01459 (+23.7 %), friction 0.00609
+//   lift slope 0..10 deg 0.1100 / deg (+2.0 %). The wake adds 0.2 to 0.7 % of drag,
+//   all of it pressure drag (friction unchanged), and 0.2 % of lift at 10 deg; the outer
+//   layer alone in the wake (no inner layer) gave CD 0.00824 / 0.00906 / 0.01459. The
+//   10 deg miss is not the wake's.
 // Without the fix (15 Dec): CD +12.1 / +18.5 / +33 %, CL +4.6 / +3.1 %. The fix brings CD
 // within 15 % at 0 and 4 deg; at 10 deg the pressure drag (CD minus friction: 0.0084)
 // still misses, reported, not loosened.
