@@ -36,8 +36,10 @@
 //   alpha 10.13: CL 1.1140 (+3.5 %)       CD 0.01459 (+23.7 %), friction 0.00609
 //   lift slope 0..10 deg 0.1100 / deg (+2.0 %). The wake adds 0.2 to 0.7 % of drag,
 //   all of it pressure drag (friction unchanged), and 0.2 % of lift at 10 deg; the outer
-//   layer alone in the wake (no inner layer) gave CD 0.00824 / 0.00906 / 0.01459. The
-//   10 deg miss is not the wake's.
+//   layer alone in the wake (no inner layer) gave CD 0.00824 / 0.00906 / 0.01459; the
+//   thin-layer terms across the cut with the wake cells left to the wall lines (no wake
+//   form) CD 0.00830 / 0.00908 / 0.01450, CL 0.4555 / 1.1116. The 10 deg miss is not
+//   the wake's.
 // Without the fix (15 Dec): CD +12.1 / +18.5 / +33 %, CL +4.6 / +3.1 %. The fix brings CD
 // within 15 % at 0 and 4 deg; at 10 deg the pressure drag (CD minus friction: 0.0084)
 // still misses, reported, not loosened.

@@ -129,7 +129,9 @@ std::vector<baldwin_lomax_wake> baldwin_lomax_wakes(const block<Dim, Real>& B, i
     for (const bc_patch* q : walls)
       if (q->face.dir != d) w = q;
     if (!w) continue;
-    double scale = 0.0, worst = 0.0;
+    // the points of both faces coincide to 1e-6 of the adjacent cell's half width
+    // (interface.hpp's matching tolerance)
+    bool cut = true;
     const auto t = tangential_dirs(d);
     const int nb = Dim == 3 ? n[t[1]] : 1;
     for (int bb = 0; bb < nb; ++bb)
@@ -142,12 +144,14 @@ std::vector<baldwin_lomax_wake> baldwin_lomax_wakes(const block<Dim, Real>& B, i
         const auto x0 = B.face_centre(d, f0[0], f0[1], f0[2]);
         const auto x1 = B.face_centre(d, f1[0], f1[1], f1[2]);
         const auto xc = B.cell_centre(f0[0], f0[1], f0[2]);
+        double gap = 0.0, half = 0.0;
         for (int e = 0; e < Dim; ++e) {
-          worst = std::max(worst, std::fabs(to_double(x0[e]) - to_double(x1[e])));
-          scale = std::max(scale, std::fabs(to_double(x0[e]) - to_double(xc[e])));
+          gap = std::max(gap, std::fabs(to_double(x0[e]) - to_double(x1[e])));
+          half = std::max(half, std::fabs(to_double(x0[e]) - to_double(xc[e])));
         }
+        cut = cut && gap <= 1e-6 * half;
       }
-    if (!(worst <= 1e-9 * scale)) continue;
+    if (!cut) continue;
     bc_patch f;
     f.block = b;
     f.face = {d, 0};
