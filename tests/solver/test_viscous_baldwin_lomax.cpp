@@ -200,3 +200,158 @@ TEST_CASE(
   CHECK(mut[B.idx(2, -1)] == doctest::Approx(-mut[B.idx(2, 0)]));
   CHECK(mut[B.idx(2, 0)] < 1e-3 * mu);
 }
+
+// ---- the wake form ----------------------------------------------------------------------
+
+namespace {
+
+/// The wake form by hand for Gaussian defects u = U - dU exp(-(y/b)^2) on each side of
+/// the centre: |omega| = |du/dy| = 2 dU (y / b^2) exp(-(y/b)^2), F = y |omega| peaks at
+/// y = b with 2 dU / e, so the side of the larger dU gives F_max (dU_f, b_f): y_max = b_f,
+/// F_max = 2 dU_f / e, u_dif = dU_f; F_wake = min(y_max F_max, C_wk y_max u_dif^2 /
+/// F_max) = b_f dU_f min(2/e, C_wk e / 2); outer mu_t = rho K C_cp F_wake / (1 + 5.5
+/// (C_kleb y / b_f)^6), inner (kappa y)^2 |omega| (D = 1), rho = 1; the inner value up to
+/// the crossover y_c (the first y where it exceeds the outer). near: within a cell
+/// spacing h of y_c (the discrete crossover may fall on either side).
+struct wake_value {
+  double mut;
+  bool near;
+};
+wake_value gaussian_wake_mut(double y, double dU, double b, double dU_f, double b_f, double h) {
+  const baldwin_lomax_constants k;
+  const double e = std::exp(1.0);
+  const double f_wake = b_f * dU_f * std::min(2.0 / e, k.c_wk * e / 2.0);
+  auto outer = [&](double z) { return k.clauser * k.c_cp * f_wake / (1.0 + 5.5 * std::pow(k.c_kleb * z / b_f, 6.0)); };
+  auto inner = [&](double z) { return std::pow(k.kappa * z, 2) * 2.0 * dU * z / (b * b) * std::exp(-z * z / (b * b)); };
+  double yc = 0.0;
+  while (inner(yc) < outer(yc) && yc < 10.0 * b) yc += 1e-5 * b;
+  return {y < yc ? inner(y) : outer(y), std::fabs(y - yc) < h};
+}
+
+}  // namespace
+
+TEST_CASE("Baldwin-Lomax wake form on Gaussian wake defects: one-sided (mirror plane) and two-sided (O-grid cut)") {
+  const double p = 1.0 / (1.4 * 0.25);
+  const auto mu = [](const state<double, 2>&) { return 1e-6; };
+  SUBCASE("one-sided: the symmetry plane behind a plate's trailing edge") {
+    // 4 x 100 uniform cells over [0, 0.04] x [0, 0.5]; jmin: wall on i = 0, 1, symmetry
+    // behind it (the wake centreline), flow along +x
+    const int ni = 4, nj = 100;
+    const double h = 0.005, b = 0.1, U = 0.5, A = 0.3;
+    block<2> B({ni, nj, 1});
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i <= ni; ++i) B.set_node(i, j, 0, {0.01 * i, h * j});
+    B.compute_metrics();
+    std::vector<bc_patch> patches(2);
+    patches[0].face = patches[1].face = {1, 0};
+    patches[0].cells[0] = {0, 1};
+    patches[1].cells[0] = {2, 3};
+    patches[1].type = bc_type::symmetry;
+    const auto wakes = baldwin_lomax_wakes<2>(B, 0, patches);
+    REQUIRE(wakes.size() == 1);
+    CHECK(!wakes[0].cut);
+    CHECK(wakes[0].along == 0);
+    CHECK(wakes[0].sign == 1);
+    cell_field<double, n_vars<2>> w(B.n_padded(), 1.0);
+    for (int j = -2; j < nj + 2; ++j)
+      for (int i = -2; i < ni + 2; ++i) {
+        const double y = std::fabs((j + 0.5) * h);  // mirror image below the plane
+        w.set(B.idx(i, j), state<double, 2>{1.0, U * (1.0 - A * std::exp(-y * y / (b * b))), 0.0, p});
+      }
+    std::vector<double> mut;
+    baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);  // no wall line reaches these cells
+    double worst = 0.0;
+    int cells = 0;
+    for (int j = 0; j < nj; ++j) {
+      const double y = (j + 0.5) * h;
+      if (y > 3.0 * b) break;
+      const auto ex = gaussian_wake_mut(y, U * A, b, U * A, b, h);
+      if (ex.near) continue;
+      worst = std::max(worst, std::fabs(mut[B.idx(3, j)] / ex.mut - 1.0));
+      ++cells;
+    }
+    MESSAGE("one-sided wake: " << cells << " cells, worst relative error " << worst);
+    CHECK(cells >= 56);  // all but the cells at the crossover
+    CHECK(worst < 0.01);
+    // reversed flow: the plane is then ahead of the wall, not a wake
+    for (int j = -2; j < nj + 2; ++j)
+      for (int i = -2; i < ni + 2; ++i) w(1, B.idx(i, j)) = -w(1, B.idx(i, j));
+    baldwin_lomax<2>(B, {}, w, mu, mut, {}, wakes);
+    CHECK(mut[B.idx(3, 10)] == 0.0);
+  }
+  SUBCASE("two-sided: the cut of an O-grid, a deeper, wider defect on one side") {
+    // an O-grid ring: a wall circle r = 20, one radial cell to r = 30, then 2 cells to
+    // 30.1; the cut at theta = 0 (i = 0 and i = N meet), cells of arc 0.005 (at the
+    // middle ring, r_c = 30.025) for |s| < 0.6 then growing. The wall makes the cut a
+    // wake centreline and, 10 away, bounds the wake lines (the far side of the ring,
+    // where the two outer streams meet, is off them). Flow radial (along the cut, away
+    // from the wall), a function of the arc s = r_c theta only: u_c + dU (1 - exp(-(s /
+    // b)^2)), dU = 0.15, b = 0.1 above (outer stream 0.5), dU = 0.3375, b = 0.15 below
+    // (0.6875; the same curvature at the centre, so the slowest point is on the cut).
+    // |omega| = r_c / r |du/ds|; the joined profile's F_max and u_dif are the lower
+    // half's, y = |s| on both sides; the wall lines carry no shear (mu_t 0).
+    const double R = 30.025, h = 0.005, u_c = 0.35;
+    const double dU[2] = {0.15, 0.3375}, bw[2] = {0.1, 0.15};  // above, below
+    std::vector<double> s;  // arc stations of one half at r = R, 0 .. pi R
+    for (int m = 0; m <= 120; ++m) s.push_back(h * m);
+    const auto g = detail::gen::geometric_points(h, M_PI * R - 0.6, 80);
+    for (std::size_t m = 1; m < g.size(); ++m) s.push_back(0.6 + g[m]);
+    const int half = int(s.size()) - 1, ni = 2 * half, nj = 3;
+    std::vector<double> th(std::size_t(ni) + 1);
+    for (int i = 0; i <= half; ++i) {
+      th[std::size_t(i)] = s[std::size_t(i)] / R;
+      th[std::size_t(ni - i)] = 2.0 * M_PI - s[std::size_t(i)] / R;
+    }
+    block<2> B({ni, nj, 1});
+    for (int j = 0; j <= nj; ++j)
+      for (int i = 0; i <= ni; ++i) {
+        const double r = j == 0 ? 20.0 : 29.95 + 0.05 * j, t = th[std::size_t(i % ni)];  // node N repeats node 0
+        B.set_node(i, j, 0, {r * std::cos(t), -r * std::sin(t)});  // clockwise, as ogrid_block
+      }
+    B.compute_metrics();
+    std::vector<bc_patch> patches(2);
+    patches[0].face = {1, 0};
+    patches[1].face = {1, 1};
+    patches[1].type = bc_type::farfield;
+    const auto wakes = baldwin_lomax_wakes<2>(B, 0, patches);
+    REQUIRE(wakes.size() == 1);
+    CHECK(wakes[0].cut);
+    CHECK(wakes[0].patch.face.dir == 0);
+    CHECK(wakes[0].along == 1);
+    auto signed_arc = [&](int i, int j) {  // r_c theta of the cell centre, theta in (-pi, pi]
+      const auto x = B.cell_centre(((i % ni) + ni) % ni, std::clamp(j, 0, nj - 1));
+      return R * std::atan2(x[1], x[0]);
+    };
+    cell_field<double, n_vars<2>> w(B.n_padded(), 1.0);
+    for (int j = -2; j < nj + 2; ++j)
+      for (int i = -2; i < ni + 2; ++i) {
+        const auto x = B.cell_centre(((i % ni) + ni) % ni, std::clamp(j, 0, nj - 1));
+        const double sa = signed_arc(i, j), r = std::hypot(x[0], x[1]);
+        const int side = sa > 0.0 ? 0 : 1;
+        const double u = u_c + dU[side] * (1.0 - std::exp(-sa * sa / (bw[side] * bw[side])));
+        w.set(B.idx(i, j), state<double, 2>{1.0, u * x[0] / r, u * x[1] / r, p});
+      }
+    std::vector<double> mut;
+    baldwin_lomax<2>(B, {patches[0]}, w, mu, mut, {}, wakes);
+    // the middle ring (its Green-Gauss stencil is all interior cells), both sides
+    double worst = 0.0;
+    int cells = 0;
+    for (int i = 0; i < ni; ++i) {
+      const double sa = signed_arc(i, 1);
+      if (std::fabs(sa) > 2.5 * bw[1]) continue;
+      const int side = sa > 0.0 ? 0 : 1;
+      const auto ex = gaussian_wake_mut(std::fabs(sa), dU[side], bw[side], dU[1], bw[1], h);
+      if (ex.near) continue;
+      worst = std::max(worst, std::fabs(mut[B.idx(i, 1)] / ex.mut - 1.0));
+      ++cells;
+    }
+    MESSAGE("two-sided wake: " << cells << " cells, worst relative error " << worst);
+    CHECK(cells >= 75 + 75 - 6);  // |s| < 2.5 b on each side, but the cells at the crossovers
+    CHECK(worst < 0.01);
+    // the wake lines end where the wall is nearer: the far side keeps the (zero) wall value
+    CHECK(mut[B.idx(half, 1)] == 0.0);
+    // the halos across the cut hold the other side's cells
+    CHECK(mut[B.idx(-1, 1)] == mut[B.idx(ni - 1, 1)]);
+    CHECK(mut[B.idx(ni, 1)] == mut[B.idx(0, 1)]);
+  }
+}
