@@ -231,11 +231,14 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
                    const std::vector<baldwin_lomax_wake>& wakes = {}) {
   const std::size_t np = B.n_padded();
   mut.assign(np, Real(0.0));
-  std::vector<double> dist(np, 1e300);  // distance of the wall that set mut (real part)
-  std::vector<Real> om;
+  // per-thread scratch kept between calls: fresh block-sized vectors every iteration
+  // came from mmap and cost their page faults each time (blocks run on the threads)
+  thread_local std::vector<double> dist;  // distance of the wall that set mut (real part)
+  dist.assign(np, 1e300);
+  thread_local std::vector<Real> om;
   vorticity_magnitude<Dim>(B, w, om);
   const auto n = B.n_cells();
-  std::vector<Real> y, F, rho, speed;
+  std::vector<Real> y, F, rho, speed, damp;
   std::vector<std::ptrdiff_t> cells;
   for (const auto& p : walls) {
     const int d = p.face.dir;
@@ -283,7 +286,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
       // F(y), its maximum and the largest speed
       std::size_t m_max = 0;
       Real u_dif = speed[0];
-      std::vector<Real> damp(y.size());
+      damp.resize(y.size());
       for (std::size_t m = 0; m < y.size(); ++m) {
         damp[m] = Real(1.0) - detail::bl::exp_(-y[m] * yplus_scale / Real(k.a_plus));
         F.push_back(y[m] * om[cells[m]] * damp[m]);
@@ -306,7 +309,8 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
       for (std::size_t m = 0; m < y.size(); ++m) {
         const Real l = Real(k.kappa) * y[m] * damp[m];
         const Real inner = rho[m] * l * l * om[cells[m]];
-        const Real r6 = pow(Real(k.c_kleb) * y[m] / y_max, 6.0);
+        const Real r = Real(k.c_kleb) * y[m] / y_max, r2 = r * r;
+        const Real r6 = r2 * r2 * r2;  // (C_kleb y / y_max)^6 by products: pow costs more
         const Real outer_v =
             rho[m] * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
         if (!outer && greater(inner, outer_v)) outer = true;
@@ -340,7 +344,8 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   //    equidistant from both (at the trailing edge the wall value holds out to about
   //    the trailing-edge cell size).
   if (k.wake_form && !wakes.empty()) {
-    const std::vector<double> dwall = dist;
+    thread_local std::vector<double> dwall;  // the walls' distances only (scratch, as dist)
+    dwall = dist;
     std::vector<Real> ys, sps, yc;
     std::vector<std::ptrdiff_t> cs;
     for (const auto& wk : wakes) {
@@ -434,7 +439,8 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
           const Real rho = w(0, cs[m]);
           const Real l = Real(k.kappa) * yc[m];
           const Real inner = rho * l * l * om[pm];
-          const Real r6 = pow(Real(k.c_kleb) * yc[m] / y_max, 6.0);
+          const Real r = Real(k.c_kleb) * yc[m] / y_max, r2 = r * r;
+          const Real r6 = r2 * r2 * r2;
           const Real outer_v = rho * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
           if (!outer && greater(inner, outer_v)) outer = true;
           const double yd = to_double(yc[m]);
