@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include "squall/core/small_vector.hpp"
 #include "squall/mesh/block.hpp"
@@ -41,30 +42,73 @@ struct rigid_motion {
     return o;
   }
 
-  /// \brief Position of the reference point x0 at time t.
-  point position(const point& x0, double t) const {
-    point x = x0;
-    if (angle) x = centre + rotate(x0 - centre, angle(t));
-    if (translation) x += translation(t);
-    return x;
+  /// \brief The motion at one time: its angle's cosine and sine, rate, translation and
+  /// translation rate evaluated once, for the positions and velocities of every node
+  /// and face of a grid at that time (per point they cost a cosine and a sine each).
+  struct frame {
+    point centre{}, h{}, h_rate{};
+    bool rotates = false, spins = false, translates = false, drifts = false;
+    T c = T(1.0), s = T(0.0), w = T(0.0);
+
+    point position(const point& x0) const {
+      point x = x0;
+      if (rotates) {
+        // centre + rotate(x0 - centre, theta), the same operations
+        const auto r = x0 - centre;
+        const int up = Dim - 1;
+        point o = r;
+        o[0] = r[0] * c + r[up] * s;
+        o[up] = r[up] * c - r[0] * s;
+        x = centre + o;
+      }
+      if (translates) x += h;
+      return x;
+    }
+    point velocity(const point& x0) const {
+      point v{};
+      if (spins) {
+        // d/dt R(theta) r = theta' R'(theta) r, R' the derivative of the rotation
+        const auto r = x0 - centre;
+        const int up = Dim - 1;
+        v[0] = w * (-r[0] * s + r[up] * c);
+        v[up] = w * (-r[up] * s - r[0] * c);
+      }
+      if (drifts) v += h_rate;
+      return v;
+    }
+  };
+
+  /// \brief The motion's frame at time t (see frame).
+  frame at(double t) const {
+    frame f;
+    f.centre = centre;
+    if (angle) {
+      using std::cos, std::sin;
+      const T th = angle(t);
+      f.rotates = true;
+      f.c = cos(th);
+      f.s = sin(th);
+      if (angle_rate) {
+        f.spins = true;
+        f.w = angle_rate(t);
+      }
+    }
+    if (translation) {
+      f.translates = true;
+      f.h = translation(t);
+    }
+    if (translation_rate) {
+      f.drifts = true;
+      f.h_rate = translation_rate(t);
+    }
+    return f;
   }
 
+  /// \brief Position of the reference point x0 at time t.
+  point position(const point& x0, double t) const { return at(t).position(x0); }
+
   /// \brief Velocity of the reference point x0 at time t.
-  point velocity(const point& x0, double t) const {
-    point v{};
-    if (angle && angle_rate) {
-      // d/dt R(theta) r = theta' R'(theta) r, R' the derivative of the rotation
-      using std::cos, std::sin;
-      const T th = angle(t), w = angle_rate(t);
-      const T c = cos(th), s = sin(th);
-      const auto r = x0 - centre;
-      const int up = Dim - 1;
-      v[0] = w * (-r[0] * s + r[up] * c);
-      v[up] = w * (-r[up] * s - r[0] * c);
-    }
-    if (translation_rate) v += translation_rate(t);
-    return v;
-  }
+  point velocity(const point& x0, double t) const { return at(t).velocity(x0); }
 };
 
 /// \brief Harmonic plunge h(t) = amplitude sin(omega t) along the unit direction e.
@@ -93,6 +137,8 @@ struct node_motion {
   using point = svec<T, Dim>;
   std::function<point(const point&, double)> position;
   std::function<point(const point&, double)> velocity;
+  /// \brief Set when built from a rigid motion: at() then evaluates it once per time.
+  std::optional<rigid_motion<Dim, T>> rigid;
 
   node_motion() = default;
   node_motion(std::function<point(const point&, double)> p, std::function<point(const point&, double)> v)
@@ -100,7 +146,24 @@ struct node_motion {
   /// \brief A rigid motion as a node motion.
   node_motion(const rigid_motion<Dim, T>& m)  // NOLINT: implicit by design
       : position([m](const point& x, double t) { return m.position(x, t); }),
-        velocity([m](const point& x, double t) { return m.velocity(x, t); }) {}
+        velocity([m](const point& x, double t) { return m.velocity(x, t); }),
+        rigid(m) {}
+
+  /// \brief The motion at time t, for many points: a rigid motion's frame (one cosine
+  /// and sine for the whole grid), else the two functions at t. Same values as
+  /// position(x0, t) and velocity(x0, t), bit for bit.
+  struct at_time {
+    const node_motion* m;
+    double t;
+    std::optional<typename rigid_motion<Dim, T>::frame> f;
+    point position(const point& x0) const { return f ? f->position(x0) : m->position(x0, t); }
+    point velocity(const point& x0) const { return f ? f->velocity(x0) : m->velocity(x0, t); }
+  };
+  at_time at(double t) const {
+    at_time a{this, t, std::nullopt};
+    if (rigid) a.f = rigid->at(t);
+    return a;
+  }
 };
 
 /// \brief Move block B's nodes to the motion's position at t from the reference block's
@@ -108,9 +171,10 @@ struct node_motion {
 template <int Dim, class T>
 void move_block(const block<Dim, T>& reference, const node_motion<Dim, T>& m, double t, block<Dim, T>& B) {
   const int nk = Dim == 3 ? B.n(2) : 0;
+  const auto at = m.at(t);
   for (int k = 0; k <= nk; ++k)
     for (int j = 0; j <= B.n(1); ++j)
-      for (int i = 0; i <= B.n(0); ++i) B.set_node(i, j, k, m.position(reference.node(i, j, k), t));
+      for (int i = 0; i <= B.n(0); ++i) B.set_node(i, j, k, at.position(reference.node(i, j, k)));
   B.compute_metrics();
 }
 

@@ -689,11 +689,12 @@ class euler_solver {
     for_blocks([&](std::size_t b) {
       auto& B = m_blocks[b];
       if (m_moving) move_block(m_reference[b], m_motion, m_time, B);
+      const auto motion = m_motion.at(m_time);
       for (int d = 0; d < Dim; ++d) {
         m_sdot[b][d].assign(B.n_padded(), Real(0.0));
         for_each_face(B, d, [&](int i, int j, int k, std::ptrdiff_t p) {
           svec<Real, Dim> v{};
-          if (m_moving) v = m_motion.velocity(m_reference[b].face_centre(d, i, j, k), m_time);
+          if (m_moving) v = motion.velocity(m_reference[b].face_centre(d, i, j, k));
           if (m_gust) v -= m_gust(B.face_centre(d, i, j, k), m_time);
           Real sd(0.0);
           for (int c = 0; c < Dim; ++c) sd += v[c] * B.face(d, c, p);
