@@ -117,8 +117,8 @@ double complex_step_cl_alpha(const case_config& cfg, const euler_solver<Dim>& cr
   auto s = make_solver<Dim, C>(cfg, generated_grid<Dim>{cruise.blocks(), cruise.patches()}, complex_step,
                                sensitivity_input::alpha);
   for (std::size_t b = 0; b < cruise.blocks().size(); ++b) {
-    const auto& src = cruise.q(b).raw();
-    auto& dst = s.q(b).raw();
+    const auto src = cruise.q(b).raw();
+    const auto dst = s.q(b).raw();
     for (std::size_t i = 0; i < src.size(); ++i) dst[i] = C(src[i]);
   }
   double imag0 = 0.0, drop = 0.0, drop_imag = 0.0;

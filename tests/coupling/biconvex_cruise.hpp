@@ -58,8 +58,8 @@ struct biconvex_cruise {
   euler_solver<2, Real> start() const {
     euler_solver<2, Real> s(convert_blocks<Real>(grid.blocks), grid.patches, {Real(mach), Real(alpha)}, disc, set);
     for (std::size_t b = 0; b < grid.blocks.size(); ++b) {
-      const auto& src = cruise.q(b).raw();
-      auto& dst = s.q(b).raw();
+      const auto src = cruise.q(b).raw();
+      const auto dst = s.q(b).raw();
       for (std::size_t i = 0; i < src.size(); ++i) dst[i] = Real(src[i]);
     }
     return s;

@@ -71,7 +71,7 @@ void advance(euler_solver<2>& flow, direct_plunge_coupling<2>* c, int from, int 
 
 bool same_state(const euler_solver<2>& a, const euler_solver<2>& b) {
   for (std::size_t k = 0; k < a.blocks().size(); ++k) {
-    if (a.q(k).raw() != b.q(k).raw()) return false;
+    if (a.q(k) != b.q(k)) return false;
     if (a.blocks()[k].volume() != b.blocks()[k].volume()) return false;
   }
   return a.time() == b.time() && a.steps() == b.steps();
@@ -150,7 +150,7 @@ TEST_CASE("a restart without the checkpoint's history differs (the test can fail
   b.restore_time_state(s);
   a.physical_step(0.1, 3, 0.5);
   b.physical_step(0.1, 3, 0.5);
-  CHECK(a.q(0).raw() != b.q(0).raw());
+  CHECK(a.q(0) != b.q(0));
 }
 
 TEST_CASE("a checkpoint of another grid or with a missing level is refused, naming the block") {

@@ -88,7 +88,7 @@ int cross_links(const euler_solver<Dim>& s, const std::vector<int>& owner) {
 template <int Dim>
 bool same_local_state(const euler_solver<Dim>& serial, const euler_solver<Dim>& dist) {
   for (const std::size_t b : dist.local_blocks())
-    if (serial.q(b).raw() != dist.q(b).raw()) return false;
+    if (serial.q(b) != dist.q(b)) return false;
   return true;
 }
 
@@ -133,7 +133,7 @@ TEST_CASE("steady Euler on 8 blocks: the distributed history is the serial one, 
   dist.gather_blocks();
   CHECK(dist.comm() == nullptr);
   int differ = 0;
-  for (std::size_t b = 0; b < g.blocks.size(); ++b) differ += serial.q(b).raw() != dist.q(b).raw();
+  for (std::size_t b = 0; b < g.blocks.size(); ++b) differ += serial.q(b) != dist.q(b);
   CHECK(differ == 0);
   CHECK(dist.forces(quarter_chord<2>(), true).CD == cs.CD);
 }

@@ -10,6 +10,7 @@
 // preserves orientation), so the 24 (3D) and 4 (2D) are every case a valid grid can hold.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -202,7 +203,7 @@ void check_residuals(flux_type flux) {
   // direction and the thin-layer terms wall-normal). Poisoned with NaN, R is unchanged.
   {
     std::vector<std::vector<double>> r0(3);
-    for (int b = 0; b < 3; ++b) r0[b] = s0.r(b).raw();
+    for (int b = 0; b < 3; ++b) r0[b].assign(s0.r(b).raw().begin(), s0.r(b).raw().end());
     for (int b = 0; b < 3; ++b) {
       const auto& B = g.blocks[b];
       auto& w = const_cast<typename euler_solver<Dim>::field_type&>(s0.w(b));
@@ -216,7 +217,7 @@ void check_residuals(flux_type flux) {
           }
     }
     s0.residual();
-    for (int b = 0; b < 3; ++b) CHECK(s0.r(b).raw() == r0[b]);
+    for (int b = 0; b < 3; ++b) CHECK(std::ranges::equal(s0.r(b).raw(), r0[b]));
   }
   int n_right = 0, n_left = 0;
   double worst = 0.0;

@@ -29,6 +29,14 @@
 
 namespace squall {
 
+namespace detail {
+/// \brief A field's values as a checkpoint record: variable by variable, every padded cell.
+template <class Field>
+checkpoint::reals field_reals(const Field& f) {
+  return {f.raw().begin(), f.raw().end()};
+}
+}  // namespace detail
+
 /// \brief Store the time-stepping state of `flow` under `prefix`.
 template <int Dim>
 void save_flow_state(checkpoint& ck, const euler_solver<Dim>& flow, const std::string& prefix) {
@@ -42,10 +50,10 @@ void save_flow_state(checkpoint& ck, const euler_solver<Dim>& flow, const std::s
   ck.put(prefix + ".time", checkpoint::reals{s.time});
   for (std::size_t b = 0; b < nb; ++b) {
     const std::string k = "." + std::to_string(b + 1);
-    ck.put(prefix + ".q" + k, s.q[b].raw());
+    ck.put(prefix + ".q" + k, detail::field_reals(s.q[b]));
     if (levels) {
-      ck.put(prefix + ".qn" + k, s.qn[b].raw());
-      ck.put(prefix + ".qnm1" + k, s.qnm1[b].raw());
+      ck.put(prefix + ".qn" + k, detail::field_reals(s.qn[b]));
+      ck.put(prefix + ".qnm1" + k, detail::field_reals(s.qnm1[b]));
     }
     if (!s.voln.empty()) ck.put(prefix + ".voln" + k, s.voln[b]);
     if (!s.volnm1.empty()) ck.put(prefix + ".volnm1" + k, s.volnm1[b]);
@@ -84,7 +92,7 @@ void restore_flow_state(euler_solver<Dim>& flow, const checkpoint& ck, const std
   const bool levels = counters[2] == 1;
   auto field = [&](const std::string& name, std::size_t b) {
     typename solver::field_type f(flow.blocks()[b].n_padded());
-    f.raw() = ck.get_reals(name, std::ptrdiff_t(f.raw().size()));
+    std::ranges::copy(ck.get_reals(name, std::ptrdiff_t(f.raw().size())), f.raw().begin());
     return f;
   };
   for (std::size_t b = 0; b < nb; ++b) {
