@@ -249,22 +249,14 @@ class euler_solver {
   /// \brief R(Q) on every block (sum of outward fluxes) and the face spectral radii.
   void residual() {
     update_primitive();
-    for_blocks([&](std::size_t b) {
-      inviscid_residual<Dim>(m_gas, m_blocks[b], m_w[b], m_disc, m_r[b], m_lam[b], rates(b));
-    });
-    m_viscous.add_residual(m_blocks, m_w, m_r, m_lam, &m_local);  // thin-layer H_v; lam += 2 nu
+    for_blocks([&](std::size_t b) { block_residual(b); });
   }
 
   /// \brief RMS over all cells of the density residual per unit volume.
   /// Summed per block, then over the blocks in order: the same bits on any thread count.
   double residual_norm() const {
     std::vector<double> s(m_blocks.size(), 0.0);
-    for_blocks([&](std::size_t b) {
-      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-        const double x = to_double(m_r[b](0, p) / m_blocks[b].volume(p));
-        s[b] += x * x;
-      });
-    });
+    for_blocks([&](std::size_t b) { add_density_residual_sum2(b, s[b]); });
     share_by_block(s);
     return std::sqrt(sum_in_order(s) / double(n_cells()));
   }
@@ -307,11 +299,16 @@ class euler_solver {
   /// \brief One pseudo-time LU-SGS iteration with local time steps; returns the
   /// residual norm before the update. Throws divergence_error on a non-physical state.
   double iterate() {
-    residual();
-    const double res = residual_norm();
-    if (!std::isfinite(res)) throw_divergence_anywhere();
+    update_primitive();
     const double cfl = current_cfl();
+    std::vector<double> s(m_blocks.size(), 0.0);
+    std::vector<char> ok(m_blocks.size(), 1);
+    // one pass of the threads over the blocks from the halos to the checked new state:
+    // fewer barriers, and each block's R, radii and D are still in cache for its sweeps
+    // (session 6 of bench/README.md); the norm and the check act after all blocks
     for_blocks([&](std::size_t b) {
+      block_residual(b);
+      add_density_residual_sum2(b, s[b]);
       const auto& B = m_blocks[b];
       each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
         T sum(0.0);
@@ -321,8 +318,12 @@ class euler_solver {
         simd_store(m_diag[b].data() + p, T(0.5) * sum * T(1.0 / cfl + m_set.omega));
       });
       lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b], 1.0, nullptr, true);  // dq from -R
+      ok[b] = states_ok(b);
     });
-    apply_update();
+    share_by_block(s);
+    const double res = std::sqrt(sum_in_order(s) / double(n_cells()));  // residual_norm()
+    if (!std::isfinite(res)) throw_divergence_anywhere();
+    apply_update(ok);
     ++m_iter;
     return res;
   }
@@ -369,9 +370,11 @@ class euler_solver {
   /// row of the unsteady residual per unit volume before the update.
   double subiterate() {
     const double dt = m_dt, ph = m_phi, phi_i = 1.0 / (1.0 + ph);
-    residual();
+    update_primitive();
     std::vector<double> s2(m_blocks.size(), 0.0);  // per block, summed in block order
-    for_blocks([&](std::size_t b) {
+    std::vector<char> ok(m_blocks.size(), 1);
+    for_blocks([&](std::size_t b) {  // per block from R to the checked new state, as iterate()
+      block_residual(b);
       const auto& B = m_blocks[b];
       const auto* sd = rates(b);
       each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
@@ -398,8 +401,9 @@ class euler_solver {
         }
       });
       lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b], phi_i, sd);
+      ok[b] = states_ok(b);
     });
-    apply_update();
+    apply_update(ok);
     share_by_block(s2);
     m_step_res.push_back(std::sqrt(sum_in_order(s2) / double(n_cells())));
     return m_step_res.back();
@@ -701,13 +705,35 @@ class euler_solver {
   }
 
 
-  /// Q += dQ on every block, after checking every new state: on a divergence_error the
-  /// solution is still the last good one.
-  void apply_update() {
+  /// R and the face radii of block b (inviscid, then the viscous terms: thin-layer H_v,
+  /// lam += 2 nu) from its primitive variables, halos filled.
+  void block_residual(std::size_t b) {
+    inviscid_residual<Dim>(m_gas, m_blocks[b], m_w[b], m_disc, m_r[b], m_lam[b], rates(b));
+    m_viscous.add_block_residual(b, m_blocks, m_w, m_r, m_lam);
+  }
+
+  /// s += (R_rho / V)^2 over block b's cells, in cell order (residual_norm's term).
+  void add_density_residual_sum2(std::size_t b, double& s) const {
+    each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+      const double x = to_double(m_r[b](0, p) / m_blocks[b].volume(p));
+      s += x * x;
+    });
+  }
+
+  /// Whether every new state Q + dQ of block b passes check_state.
+  bool states_ok(std::size_t b) const {
+    bool ok = true;
+    each_cell(b, [&](std::ptrdiff_t p, int, int, int) { ok = ok && state_ok(m_q[b].get(p) + m_dq[b].get(p)); });
+    return ok;
+  }
+
+  /// Q += dQ on every block once every new state passed the check (ok[b]: states_ok(b));
+  /// on a divergence_error the solution is still the last good one.
+  void apply_update(const std::vector<char>& ok) {
     agree_on_divergence([&] {
-      for_blocks([&](std::size_t b) {  // rethrows the first block's error, as a serial loop
-        each_cell(b, [&](std::ptrdiff_t p, int i, int j, int k) { check_state(m_q[b].get(p) + m_dq[b].get(p), int(b), i, j, k); });
-      });
+      for (const std::size_t b : m_local)  // the first failing block and cell throw, as a serial check
+        if (!ok[b])
+          each_cell(b, [&](std::ptrdiff_t p, int i, int j, int k) { check_state(m_q[b].get(p) + m_dq[b].get(p), int(b), i, j, k); });
     });
     for_blocks([&](std::size_t b) {
       each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
@@ -755,12 +781,18 @@ class euler_solver {
     return m_set.cfl_start * std::pow(m_set.cfl / m_set.cfl_start, t);
   }
 
-  void check_state(const state<Real, Dim>& u, int b, int i, int j, int k) const {
+  bool state_ok(const state<Real, Dim>& u) const {
     const double rho = to_double(u[0]);
     const double p = to_double(m_gas.pressure<Dim>(u));
     bool finite = std::isfinite(rho) && std::isfinite(p);
     for (const auto& x : u) finite = finite && all_finite(x);  // complex: imaginary parts too
-    if (!(rho > 0.0) || !(p > 0.0) || !finite) {
+    return rho > 0.0 && p > 0.0 && finite;
+  }
+
+  void check_state(const state<Real, Dim>& u, int b, int i, int j, int k) const {
+    if (!state_ok(u)) {
+      const double rho = to_double(u[0]);
+      const double p = to_double(m_gas.pressure<Dim>(u));
       std::string where = "block " + std::to_string(b + 1) + " cell (" + std::to_string(i + 1) + "," +
                           std::to_string(j + 1) + (Dim == 3 ? "," + std::to_string(k + 1) : "") + ")";
       throw divergence_error("the solution diverged at iteration " + std::to_string(m_iter + 1) + ", " +

@@ -193,30 +193,23 @@ class viscous_state {
       for (std::size_t a = 0; a < n; ++a) one(a);
   }
 
-  /// \brief Add the viscous residual (thin-layer or full, as the settings say) of every
-  /// block to r and 2 nu to the face radii
-  /// (turbulent: the eddy viscosity is first updated from w); of the blocks `local`
-  /// only, when given.
-  void add_residual(const std::vector<block<Dim, Real>>& blocks,
-                    const std::vector<cell_field<Real, n_vars<Dim>>>& w,
-                    std::vector<cell_field<Real, n_vars<Dim>>>& r,
-                    std::vector<std::array<std::vector<Real>, Dim>>& lam,
-                    const std::vector<std::size_t>* local = nullptr) {
+  /// \brief Add the viscous residual of block b (thin-layer or full, as the settings say)
+  /// to r[b] and 2 nu to its face radii (turbulent: its eddy viscosity is first updated
+  /// from w[b], halos filled). Reads and writes block b's data only, so the solver runs
+  /// it with the rest of the block's iteration (the blocks concurrently).
+  void add_block_residual(std::size_t b, const std::vector<block<Dim, Real>>& blocks,
+                          const std::vector<cell_field<Real, n_vars<Dim>>>& w,
+                          std::vector<cell_field<Real, n_vars<Dim>>>& r,
+                          std::vector<std::array<std::vector<Real>, Dim>>& lam) {
     if (!enabled()) return;
-    update_eddy_viscosity(blocks, w, local);
-    const auto one = [&](std::size_t a) {
-      const std::size_t b = local ? (*local)[a] : a;
-      if (m_set.terms == viscous_terms::full)
-        full_viscous_residual<Dim>(m_coef, blocks[b], w[b], eddy_viscosity(b), r[b], lam[b]);
-      else
-        viscous_residual<Dim>(m_coef, blocks[b], w[b], m_on[b], eddy_viscosity(b), r[b], lam[b]);
-    };
-    const std::size_t n = local ? local->size() : blocks.size();
-    if (n < std::size_t(max_threads()) || !worth_threads(total_cells(blocks))) {
-      for (std::size_t a = 0; a < n; ++a) one(a);  // the face loops take the threads
-    } else {
-      parallel_for(n, one);
+    if (m_set.model == viscous_model::turbulent) {
+      const auto mu = [this](const state<Real, Dim>& ws) { return m_coef.mu<Dim>(ws); };
+      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl);
     }
+    if (m_set.terms == viscous_terms::full)
+      full_viscous_residual<Dim>(m_coef, blocks[b], w[b], eddy_viscosity(b), r[b], lam[b]);
+    else
+      viscous_residual<Dim>(m_coef, blocks[b], w[b], m_on[b], eddy_viscosity(b), r[b], lam[b]);
   }
 
   static std::size_t total_cells(const std::vector<block<Dim, Real>>& blocks) {
