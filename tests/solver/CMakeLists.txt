@@ -1,6 +1,7 @@
 squall_test(test_freestream test_freestream.cpp)
 squall_test(test_interface test_interface.cpp)
 squall_test(test_halo_orientations test_halo_orientations.cpp)
+squall_test(test_field test_field.cpp)
 squall_test(test_sod test_sod.cpp)
 squall_test(test_order test_order.cpp)
 squall_test(test_wedge test_wedge.cpp)
