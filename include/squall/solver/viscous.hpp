@@ -213,7 +213,7 @@ class viscous_state {
     if (!enabled()) return;
     if (m_set.model == viscous_model::turbulent) {
       const auto mu = [this](const state<Real, Dim>& ws) { return m_coef.mu<Dim>(ws); };
-      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl);
+      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl, m_wakes[b]);
     }
     if (m_set.terms == viscous_terms::full)
       full_viscous_residual<Dim>(m_coef, blocks[b], w[b], eddy_viscosity(b), r[b], lam[b]);
