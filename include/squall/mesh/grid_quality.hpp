@@ -20,6 +20,7 @@
 ///   leaving the wall at right angles), and the wall distance |n . (x_c - x_f)| of that
 ///   cell centre; faces of zero area (collapsed) are counted, not measured.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
