@@ -57,6 +57,7 @@ class direct_rigid_elastic_coupling {
       if (!m.shape) throw std::invalid_argument("direct_rigid_elastic_coupling: a mode has no shape");
       m_shapes.push_back(m.shape);
     }
+    m_cached_shapes = std::make_shared<const cached_mode_shapes<Dim>>(m_shapes);
     const std::size_t r = p.size();
     m_state->q[0] = p.plunge.q0;
     m_state->qdot[0] = p.plunge.qdot0;
@@ -157,7 +158,7 @@ class direct_rigid_elastic_coupling {
     const auto e = m_flow.free_stream().lift_direction();
     for (int c = 0; c < Dim; ++c) up[c] = T(e[c]);
     const auto st = std::static_pointer_cast<const state_type>(m_state);
-    const auto shapes = std::make_shared<const std::vector<mode_shape<Dim>>>(m_shapes);
+    const auto shapes = m_cached_shapes;
     const auto dist = m_distance;
     const T L(m_ref.length);
     const double R = m_decay;
@@ -213,6 +214,8 @@ class direct_rigid_elastic_coupling {
   section_type m_p;
   std::vector<mode_type> m_modes;
   std::vector<mode_shape<Dim>> m_shapes;
+  /// the shapes with their values cached per point, for every motion() (built once)
+  std::shared_ptr<const cached_mode_shapes<Dim>> m_cached_shapes;
   stepper_type m_stepper;
   std::shared_ptr<state_type> m_state;
   std::shared_ptr<const wall_distance<Dim>> m_distance;

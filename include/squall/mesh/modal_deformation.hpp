@@ -20,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <shared_mutex>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -120,17 +121,69 @@ class wall_distance {
   mutable std::mutex m_lock;
 };
 
+/// \brief The mode shapes, their values cached per reference point: the grid moves
+/// through the same nodes and face centres at every update (every subiteration of a
+/// coupled step), and evaluating a plate mode there (its span and chord functions) cost
+/// far more than the flow; the cache returns the same doubles, so the motion is bit for
+/// bit what evaluating the shapes gives. Safe on several threads (blocks move
+/// concurrently): readers share the lock, a miss takes it alone.
+template <int Dim>
+class cached_mode_shapes {
+ public:
+  explicit cached_mode_shapes(std::vector<mode_shape<Dim>> shapes) : m_shapes(std::move(shapes)) {}
+  std::size_t size() const { return m_shapes.size(); }
+  bool empty() const { return m_shapes.empty(); }
+  /// \brief u_i(x0) for every mode i, Dim values each (valid while this object lives).
+  const double* at(const svec<double, Dim>& x0) const {
+    const auto k = key(x0);
+    {
+      const std::shared_lock<std::shared_mutex> g(m_lock);
+      if (const auto it = m_cache.find(k); it != m_cache.end()) return it->second.data();
+    }
+    std::vector<double> v(m_shapes.size() * std::size_t(Dim));
+    for (std::size_t i = 0; i < m_shapes.size(); ++i) {
+      const auto u = m_shapes[i](x0);
+      for (int c = 0; c < Dim; ++c) v[i * std::size_t(Dim) + std::size_t(c)] = u[c];
+    }
+    const std::unique_lock<std::shared_mutex> g(m_lock);
+    return m_cache.emplace(k, std::move(v)).first->second.data();  // node-based: stays put
+  }
+
+ private:
+  struct key_hash {
+    std::size_t operator()(const std::array<std::uint64_t, Dim>& k) const {
+      std::size_t h = 0;
+      for (auto v : k) h = h * 0x9E3779B97F4A7C15ull + (v ^ (v >> 29));
+      return h;
+    }
+  };
+  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) {
+    std::array<std::uint64_t, Dim> k;
+    for (int c = 0; c < Dim; ++c) std::memcpy(&k[std::size_t(c)], &x[c], sizeof(double));
+    return k;
+  }
+  std::vector<mode_shape<Dim>> m_shapes;
+  mutable std::unordered_map<std::array<std::uint64_t, Dim>, std::vector<double>, key_hash> m_cache;
+  mutable std::shared_mutex m_lock;
+};
+
 /// \brief sum_i a_i u_i(x0) f(dist / R) in the scalar T of the modal state, a_i the
 /// entries first .. first + n of `a` (q or q'); T = double is the plain sum.
 template <int Dim, class T, class Coordinates>
-svec<T, Dim> modal_sum(const Coordinates& a, std::size_t first, const std::vector<mode_shape<Dim>>& shapes,
+svec<T, Dim> modal_sum(const Coordinates& a, std::size_t first, const cached_mode_shapes<Dim>& shapes,
                        const wall_distance<Dim>& distance, double decay_radius, const svec<double, Dim>& x0) {
   svec<T, Dim> u{};
   const double f = modal_decay(distance(x0) / decay_radius);
   if (f == 0.0) return u;
+  const double* values = nullptr;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const T& ai = a[first + i];
-    if (ai != T(0.0)) u += ai * broadcast<T>(shapes[i](x0));
+    if (ai != T(0.0)) {
+      if (!values) values = shapes.at(x0);
+      svec<double, Dim> ui;
+      for (int c = 0; c < Dim; ++c) ui[c] = values[i * std::size_t(Dim) + std::size_t(c)];
+      u += ai * broadcast<T>(ui);
+    }
   }
   return T(f) * u;
 }
@@ -145,7 +198,7 @@ auto modal_motion(std::shared_ptr<const State> state, std::vector<mode_shape<Dim
   using T = std::remove_cvref_t<decltype(state->q[0])>;
   using point = svec<T, Dim>;
   if (!(decay_radius > 0.0)) throw std::invalid_argument("modal_motion: the decay radius must be > 0");
-  auto shapes = std::make_shared<const std::vector<mode_shape<Dim>>>(std::move(modes));
+  auto shapes = std::make_shared<const cached_mode_shapes<Dim>>(std::move(modes));
   auto sum = [state, shapes, distance, decay_radius](const point& x, bool rates) {
     return modal_sum<Dim, T>(rates ? state->qdot : state->q, 0, *shapes, *distance, decay_radius, real_point<Dim>(x));
   };
