@@ -58,6 +58,25 @@ svec<double, Dim> real_point(const svec<T, Dim>& x) {
   }
 }
 
+namespace detail {
+/// \brief A point's exact bits as a hash key (the caches below: the same node or face
+/// centre is asked for at every grid update).
+template <int Dim>
+std::array<std::uint64_t, Dim> point_key(const svec<double, Dim>& x) {
+  std::array<std::uint64_t, Dim> k;
+  for (int c = 0; c < Dim; ++c) std::memcpy(&k[std::size_t(c)], &x[c], sizeof(double));
+  return k;
+}
+template <int Dim>
+struct point_key_hash {
+  std::size_t operator()(const std::array<std::uint64_t, Dim>& k) const {
+    std::size_t h = 0;
+    for (auto v : k) h = h * 0x9E3779B97F4A7C15ull + (v ^ (v >> 29));
+    return h;
+  }
+};
+}  // namespace detail
+
 /// \brief Distance from the wall nodes of the undisplaced grid (brute force, cached per
 /// point: the solver asks for the same nodes and face centres at every update).
 template <int Dim>
@@ -104,18 +123,8 @@ class wall_distance {
   }
 
  private:
-  struct key_hash {
-    std::size_t operator()(const std::array<std::uint64_t, Dim>& k) const {
-      std::size_t h = 0;
-      for (auto v : k) h = h * 0x9E3779B97F4A7C15ull + (v ^ (v >> 29));
-      return h;
-    }
-  };
-  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) {
-    std::array<std::uint64_t, Dim> k;
-    for (int c = 0; c < Dim; ++c) std::memcpy(&k[std::size_t(c)], &x[c], sizeof(double));
-    return k;
-  }
+  using key_hash = detail::point_key_hash<Dim>;
+  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) { return detail::point_key<Dim>(x); }
   std::vector<svec<double, Dim>> m_points;
   mutable std::unordered_map<std::array<std::uint64_t, Dim>, double, key_hash> m_cache;
   mutable std::mutex m_lock;
@@ -150,18 +159,8 @@ class cached_mode_shapes {
   }
 
  private:
-  struct key_hash {
-    std::size_t operator()(const std::array<std::uint64_t, Dim>& k) const {
-      std::size_t h = 0;
-      for (auto v : k) h = h * 0x9E3779B97F4A7C15ull + (v ^ (v >> 29));
-      return h;
-    }
-  };
-  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) {
-    std::array<std::uint64_t, Dim> k;
-    for (int c = 0; c < Dim; ++c) std::memcpy(&k[std::size_t(c)], &x[c], sizeof(double));
-    return k;
-  }
+  using key_hash = detail::point_key_hash<Dim>;
+  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) { return detail::point_key<Dim>(x); }
   std::vector<mode_shape<Dim>> m_shapes;
   mutable std::unordered_map<std::array<std::uint64_t, Dim>, std::vector<double>, key_hash> m_cache;
   mutable std::shared_mutex m_lock;
