@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     for (std::size_t b = 0; b < rv2.size(); ++b)
       s.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
         const auto u = std::size_t(p);
-        const double r = s.residual_field(b)(0, p), v = s.blocks()[b].volume(p);
+        const double r = s.r(b)(0, p), v = s.blocks()[b].volume(p);
         if (it >= w0 && it <= w1) rv2[b][u] += (r / v) * (r / v), r2[b][u] += r * r;
         if (it == d0) q0[b][u] = s.q(b)(0, p);
         if (it == d1) dq[b][u] = (s.q(b)(0, p) - q0[b][u]) * (s.q(b)(0, p) - q0[b][u]) * v;

@@ -82,7 +82,7 @@ TEST_CASE("a 3D ramp split along every direction gives the single-block solution
   CHECK(std::fabs(c1.CM - cn.CM) < 1e-10);
 }
 
-TEST_CASE("residual_field holds the R whose norm iterate() returned, per block") {
+TEST_CASE("r(b) holds the R whose norm iterate() returned, per block") {
   // the M 0.9 stall probe (bench/sst_m0p9_probe.cpp) reads where the residual sits from it
   ramp_spec sp;
   sp.ni = 12;
@@ -94,7 +94,7 @@ TEST_CASE("residual_field holds the R whose norm iterate() returned, per block")
     double sum = 0.0;
     for (std::size_t b = 0; b < s.blocks().size(); ++b)
       s.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-        const double x = s.residual_field(b)(0, p) / s.blocks()[b].volume(p);
+        const double x = s.r(b)(0, p) / s.blocks()[b].volume(p);
         sum += x * x;
       });
     CHECK(r > 0.0);

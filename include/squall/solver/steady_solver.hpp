@@ -90,9 +90,6 @@ class euler_solver {
   const discretisation& disc() const { return m_disc; }
   field_type& q(std::size_t b) { return m_q[b]; }
   const field_type& q(std::size_t b) const { return m_q[b]; }
-  /// \brief R of block b as the last iterate() or residual() left it (sum of outward
-  /// fluxes; divide by the volume for the rate): for diagnostics of where a run stalls.
-  const field_type& residual_field(std::size_t b) const { return m_r[b]; }
   const field_type& w(std::size_t b) const { return m_w[b]; }
   const field_type& r(std::size_t b) const { return m_r[b]; }
   int iteration() const { return m_iter; }
@@ -260,8 +257,7 @@ class euler_solver {
   double residual_norm() const {
     std::vector<double> s(m_blocks.size(), 0.0);
     for_blocks([&](std::size_t b) { add_density_residual_sum2(b, s[b]); });
-    share_by_block(s);
-    return std::sqrt(sum_in_order(s) / double(n_cells()));
+    return rms_over_cells(s);
   }
 
   /// \brief RMS over all cells of the imaginary part of the density residual per unit
@@ -283,8 +279,7 @@ class euler_solver {
           s[b] += x * x;
         });
       });
-      share_by_block(s);
-      return std::sqrt(sum_in_order(s) / double(n_cells()));
+      return rms_over_cells(s);
     }
   }
 
@@ -323,8 +318,7 @@ class euler_solver {
       lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b], 1.0, nullptr, true);  // dq from -R
       ok[b] = states_ok(b);
     });
-    share_by_block(s);
-    const double res = std::sqrt(sum_in_order(s) / double(n_cells()));  // residual_norm()
+    const double res = rms_over_cells(s);  // residual_norm()
     if (!std::isfinite(res)) throw_divergence_anywhere();
     apply_update(ok);
     ++m_iter;
@@ -407,8 +401,7 @@ class euler_solver {
       ok[b] = states_ok(b);
     });
     apply_update(ok);
-    share_by_block(s2);
-    m_step_res.push_back(std::sqrt(sum_in_order(s2) / double(n_cells())));
+    m_step_res.push_back(rms_over_cells(s2));
     return m_step_res.back();
   }
 
@@ -572,6 +565,12 @@ class euler_solver {
   /// Per-block partial sums of other ranks' blocks filled in (no-op when serial).
   void share_by_block(std::vector<double>& s) const {
     if (m_comm) share(s, [&](std::size_t b) { return m_owner[b]; });
+  }
+  /// sqrt(sum / n_cells) of per-block sums of squares over all blocks (other ranks'
+  /// shares filled in), summed in block order: the same bits on any thread or rank count.
+  double rms_over_cells(std::vector<double>& s) const {
+    share_by_block(s);
+    return std::sqrt(sum_in_order(s) / double(n_cells()));
   }
 
   /// Run f (which may throw divergence_error for a local block); distributed, the ranks
