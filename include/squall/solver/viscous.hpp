@@ -11,7 +11,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "squall/core/parallel.hpp"
 #include "squall/mesh/face_lines.hpp"
 #include "squall/solver/viscous_flux.hpp"
 #include "squall/solver/viscous_full.hpp"
@@ -183,25 +182,6 @@ class viscous_state {
   }
   std::vector<Real>* eddy_viscosity(std::size_t b) { return m_mut.empty() ? nullptr : &m_mut[b]; }
 
-  /// \brief Baldwin-Lomax eddy viscosity of every block (of the blocks `local`, when
-  /// given: a rank's share) from the primitive state w (halos filled); nothing for a
-  /// laminar run.
-  void update_eddy_viscosity(const std::vector<block<Dim, Real>>& blocks,
-                             const std::vector<cell_field<Real, n_vars<Dim>>>& w,
-                             const std::vector<std::size_t>* local = nullptr) {
-    if (m_set.model != viscous_model::turbulent) return;
-    const auto mu = [this](const state<Real, Dim>& ws) { return m_coef.mu<Dim>(ws); };
-    const auto one = [&](std::size_t a) {
-      const std::size_t b = local ? (*local)[a] : a;
-      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl, m_wakes[b]);
-    };
-    const std::size_t n = local ? local->size() : blocks.size();
-    if (worth_threads(total_cells(blocks)))
-      parallel_for(n, one);  // blocks are independent
-    else
-      for (std::size_t a = 0; a < n; ++a) one(a);
-  }
-
   /// \brief Add the viscous residual of block b (thin-layer or full, as the settings say)
   /// to r[b] and 2 nu to its face radii (turbulent: its eddy viscosity is first updated
   /// from w[b], halos filled). Reads and writes block b's data only, so the solver runs
@@ -211,26 +191,24 @@ class viscous_state {
                           std::vector<cell_field<Real, n_vars<Dim>>>& r,
                           std::vector<std::array<std::vector<Real>, Dim>>& lam) {
     if (!enabled()) return;
-    if (m_set.model == viscous_model::turbulent) {
-      const auto mu = [this](const state<Real, Dim>& ws) { return m_coef.mu<Dim>(ws); };
-      baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl, m_wakes[b]);
-    }
+    if (m_set.model == viscous_model::turbulent) update_block_eddy_viscosity(b, blocks, w);
     if (m_set.terms == viscous_terms::full)
       full_viscous_residual<Dim>(m_coef, blocks[b], w[b], eddy_viscosity(b), r[b], lam[b]);
     else
       viscous_residual<Dim>(m_coef, blocks[b], w[b], m_on[b], eddy_viscosity(b), r[b], lam[b]);
   }
 
-  static std::size_t total_cells(const std::vector<block<Dim, Real>>& blocks) {
-    std::size_t n = 0;
-    for (const auto& B : blocks) n += B.n_interior();
-    return n;
-  }
-
   /// \brief Baldwin-Lomax constants (defaults of the 1978 paper).
   baldwin_lomax_constants& turbulence_constants() { return m_bl; }
 
  private:
+  /// \brief Baldwin-Lomax mu_t of block b from w[b] (halos filled): its walls and wakes.
+  void update_block_eddy_viscosity(std::size_t b, const std::vector<block<Dim, Real>>& blocks,
+                                   const std::vector<cell_field<Real, n_vars<Dim>>>& w) {
+    const auto mu = [this](const state<Real, Dim>& ws) { return m_coef.mu<Dim>(ws); };
+    baldwin_lomax<Dim>(blocks[b], m_walls[b], w[b], mu, m_mut[b], m_bl, m_wakes[b]);
+  }
+
   viscous_settings m_set{};
   viscous_coefficients m_coef{};
   std::vector<std::array<bool, 3>> m_on;
