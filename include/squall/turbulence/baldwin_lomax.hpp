@@ -166,6 +166,22 @@ namespace detail::bl {
 inline double exp_(double x) { return std::exp(x); }
 inline std::complex<double> exp_(const std::complex<double>& x) { return std::exp(x); }
 
+/// The parabola through (y[m-1], F[m-1]), (y[m], F[m]), (y[m+1], F[m+1]): its second
+/// divided difference a (curvature / 2) and its vertex y_s, F(y_s) (meaningful for a
+/// != 0).
+template <class Real>
+struct parabola {
+  Real a, y_s, f_s;
+};
+template <class Real>
+parabola<Real> parabola_at(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
+  const Real y0 = y[m - 1], y1 = y[m], y2 = y[m + 1];
+  const Real d01 = (F[m] - F[m - 1]) / (y1 - y0);
+  const Real a = ((F[m + 1] - F[m]) / (y2 - y1) - d01) / (y2 - y0);
+  const Real ys = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
+  return {a, ys, F[m - 1] + d01 * (ys - y0) + a * (ys - y0) * (ys - y1)};
+}
+
 /// (y_max, F_max): the vertex of the parabola through the largest F (at m) and its two
 /// neighbours, y_max to second order instead of to the nearest cell centre; the cell
 /// values where the three are not concave, not monotone in y (a wake's centre) or m is
@@ -173,15 +189,31 @@ inline std::complex<double> exp_(const std::complex<double>& x) { return std::ex
 template <class Real>
 std::pair<Real, Real> peak(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
   if (m > 0 && m + 1 < y.size() && to_double(y[m] - y[m - 1]) * to_double(y[m + 1] - y[m]) > 0.0) {
-    const Real y0 = y[m - 1], y1 = y[m], y2 = y[m + 1];
-    const Real d01 = (F[m] - F[m - 1]) / (y1 - y0);
-    const Real a = ((F[m + 1] - F[m]) / (y2 - y1) - d01) / (y2 - y0);
-    if (less(a, Real(0.0))) {
-      const Real ys = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
-      return {ys, F[m - 1] + d01 * (ys - y0) + a * (ys - y0) * (ys - y1)};
-    }
+    const auto pb = parabola_at(y, F, m);
+    if (less(pb.a, Real(0.0))) return {pb.y_s, pb.f_s};
   }
   return {y[m], F[m]};
+}
+
+/// The inner and outer eddy viscosities at distance y with mixing length l (Eq. of the
+/// file comment: rho l^2 |omega|, and rho K C_cp F_wake F_kleb(y)), for wall and wake
+/// lines alike.
+template <class Real>
+std::pair<Real, Real> layers(const baldwin_lomax_constants& k, const Real& rho, const Real& l, const Real& om,
+                             const Real& y, const Real& y_max, const Real& f_wake) {
+  const Real inner = rho * l * l * om;
+  const Real r = Real(k.c_kleb) * y / y_max, r2 = r * r;
+  const Real r6 = r2 * r2 * r2;  // (C_kleb y / y_max)^6 by products: pow costs more
+  return {inner, rho * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6)};
+}
+
+/// The value v at cell c from an origin at distance y, unless a nearer origin set it.
+template <class Real>
+void claim(std::vector<double>& dist, std::vector<Real>& mut, std::size_t c, double y, const Real& v) {
+  if (y < dist[c]) {
+    dist[c] = y;
+    mut[c] = v;
+  }
 }
 
 }  // namespace detail::bl
@@ -295,30 +327,17 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
       }
       const auto [y_max, f_max] = detail::bl::peak(y, F, m_max);
       if (!(to_double(f_max) > 0.0)) {  // no shear on this line: mu_t 0 where it is nearest
-        for (std::size_t m = 0; m < y.size(); ++m) {
-          const double yd = to_double(y[m]);
-          if (yd < dist[std::size_t(cells[m])]) {
-            dist[std::size_t(cells[m])] = yd;
-            mut[std::size_t(cells[m])] = Real(0.0);
-          }
-        }
+        for (std::size_t m = 0; m < y.size(); ++m)
+          detail::bl::claim(dist, mut, std::size_t(cells[m]), to_double(y[m]), Real(0.0));
         return;
       }
       const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
       bool outer = false;
       for (std::size_t m = 0; m < y.size(); ++m) {
         const Real l = Real(k.kappa) * y[m] * damp[m];
-        const Real inner = rho[m] * l * l * om[cells[m]];
-        const Real r = Real(k.c_kleb) * y[m] / y_max, r2 = r * r;
-        const Real r6 = r2 * r2 * r2;  // (C_kleb y / y_max)^6 by products: pow costs more
-        const Real outer_v =
-            rho[m] * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
+        const auto [inner, outer_v] = detail::bl::layers(k, rho[m], l, om[cells[m]], y[m], y_max, f_wake);
         if (!outer && greater(inner, outer_v)) outer = true;
-        const double yd = to_double(y[m]);
-        if (yd < dist[cells[m]]) {
-          dist[cells[m]] = yd;
-          mut[cells[m]] = outer ? outer_v : inner;
-        }
+        detail::bl::claim(dist, mut, std::size_t(cells[m]), to_double(y[m]), outer ? outer_v : inner);
       }
     });
   }
@@ -409,13 +428,8 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         if (wk.cut) {
           s0 = ys[m0];
           if (m0 > 0 && m0 + 1 < nl) {
-            const Real y0 = ys[m0 - 1], y1 = ys[m0], y2 = ys[m0 + 1];
-            const Real d01 = (sps[m0] - sps[m0 - 1]) / (y1 - y0);
-            const Real a = ((sps[m0 + 1] - sps[m0]) / (y2 - y1) - d01) / (y2 - y0);
-            if (greater(a, Real(0.0))) {
-              const Real v = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
-              if (greater(v, y0) && less(v, y2)) s0 = v;
-            }
+            const auto pb = detail::bl::parabola_at(ys, sps, m0);
+            if (greater(pb.a, Real(0.0)) && greater(pb.y_s, ys[m0 - 1]) && less(pb.y_s, ys[m0 + 1])) s0 = pb.y_s;
           }
         }
         yc.resize(nl);
@@ -434,25 +448,17 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         // side)
         std::size_t split = 0;
         while (split < nl && less(ys[split], s0)) ++split;
-        auto layers = [&](std::size_t m, bool& outer) {
+        auto cell = [&](std::size_t m, bool& outer) {
           const std::size_t pm = std::size_t(cs[m]);
-          const Real rho = w(0, cs[m]);
-          const Real l = Real(k.kappa) * yc[m];
-          const Real inner = rho * l * l * om[pm];
-          const Real r = Real(k.c_kleb) * yc[m] / y_max, r2 = r * r;
-          const Real r6 = r2 * r2 * r2;
-          const Real outer_v = rho * Real(k.clauser * k.c_cp) * f_wake / (Real(1.0) + Real(5.5) * r6);
+          const auto [inner, outer_v] =
+              detail::bl::layers(k, w(0, cs[m]), Real(k.kappa) * yc[m], om[pm], yc[m], y_max, f_wake);
           if (!outer && greater(inner, outer_v)) outer = true;
-          const double yd = to_double(yc[m]);
-          if (yd < dist[pm]) {
-            dist[pm] = yd;
-            mut[pm] = outer ? outer_v : inner;
-          }
+          detail::bl::claim(dist, mut, pm, to_double(yc[m]), outer ? outer_v : inner);
         };
         bool outer = false;
-        for (std::size_t m = split; m < nl; ++m) layers(m, outer);
+        for (std::size_t m = split; m < nl; ++m) cell(m, outer);
         outer = false;
-        for (std::size_t m = split; m-- > 0;) layers(m, outer);
+        for (std::size_t m = split; m-- > 0;) cell(m, outer);
       });
     }
   }
