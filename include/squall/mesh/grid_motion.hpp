@@ -34,7 +34,10 @@ struct rigid_motion {
   /// raises the angle of attack by theta.
   static point rotate(const point& r, const T& theta) {
     using std::cos, std::sin;
-    const T c = cos(theta), s = sin(theta);
+    return rotate(r, cos(theta), sin(theta));
+  }
+  /// \brief The same rotation by its cosine c and sine s.
+  static point rotate(const point& r, const T& c, const T& s) {
     point o = r;
     const int up = Dim - 1;
     o[0] = r[0] * c + r[up] * s;
@@ -52,15 +55,7 @@ struct rigid_motion {
 
     point position(const point& x0) const {
       point x = x0;
-      if (rotates) {
-        // centre + rotate(x0 - centre, theta), the same operations
-        const auto r = x0 - centre;
-        const int up = Dim - 1;
-        point o = r;
-        o[0] = r[0] * c + r[up] * s;
-        o[up] = r[up] * c - r[0] * s;
-        x = centre + o;
-      }
+      if (rotates) x = centre + rotate(x0 - centre, c, s);
       if (translates) x += h;
       return x;
     }
