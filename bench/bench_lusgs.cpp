@@ -67,18 +67,9 @@ void lusgs_sweeps_euler3d(benchmark::State& st) {
   std::vector<double> diag(np, 1.0);
   cell_field<double, 5> rhs(np), dq(np);
   const auto w_inf = s.free_stream().primitive(gas);
-  const double c_inf = std::sqrt(gas.gamma * w_inf[4] / w_inf[0]);
   for (int d = 0; d < 3; ++d) {
     lam[d].assign(np, 0.0);
-    for (std::size_t p = 0; p < np; ++p) {
-      double un = 0.0, area = 0.0;
-      for (int c = 0; c < 3; ++c) {
-        const double Sc = B.face_component(d, c)[p];
-        un += w_inf[1 + c] * Sc;
-        area += Sc * Sc;
-      }
-      lam[d][p] = std::abs(un) + c_inf * std::sqrt(area);
-    }
+    for (std::size_t p = 0; p < np; ++p) lam[d][p] = gas.max_wave_speed_w<3>(w_inf, B.face_vector(d, std::ptrdiff_t(p)), 0.0);
   }
   s.each_cell(0, [&](std::ptrdiff_t p, int, int, int) {
     double sum = 0.0;
