@@ -4,8 +4,6 @@
 /// case.toml` shares a steady run's blocks over N ranks (mpi_main.hpp); a run without
 /// mpirun is serial either way.
 
-#include <malloc.h>
-
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,12 +14,6 @@
 #endif
 
 int main(int argc, char** argv) {
-  // Every large field from mmap: glibc raises its mmap threshold after the first large
-  // free, so the fields of a later solver (method "all" runs three, a sweep one per
-  // angle) come from the heap instead, where one LU-SGS iteration measured 0.35-0.36
-  // us per cell against 0.24-0.26 for mmap'd fields (64^3 and 40^3 blocks, idle
-  // machine; bench/README.md, session 5). A fixed threshold keeps the fast placement.
-  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   // progress lines reach a log file or pipe as they are written, not at exit
   std::cout << std::unitbuf;
 #ifdef SQUALL_HAVE_MPI
