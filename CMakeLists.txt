@@ -51,6 +51,13 @@ if(SQUALL_TOP_LEVEL)
   # libstdc++'s char_traits; GCC PR 105329 and 105651, fixed in GCC 13).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(squall_flags INTERFACE -Wno-restrict)
+    # With -march=native on an AVX-512 machine GCC 12's own intrinsics headers warn
+    # about their _mm512_undefined_pd() self-initialisation wherever xsimd's AVX-512
+    # sqrt, gather or permute is inlined (GCC PR 105593; 182 warnings in one bench
+    # build). Off for the native build only: the default x86-64-v3 build and CI keep them.
+    if(SQUALL_NATIVE)
+      target_compile_options(squall_flags INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
+    endif()
   endif()
   # Threads over blocks (core/parallel.hpp) for the project's program, tests and
   # benchmarks. Optional: without OpenMP the same headers compile to serial loops (the
