@@ -53,7 +53,8 @@ TEST_CASE("hllew: the standard HLLE form (b+ F_l - b- F_r + b+ b- du)/(b+ - b-)"
   // The Roe-form coefficients (E4, E5) reproduce the textbook HLLE formula.
   const ideal_gas gas;
   for (const auto& c : generic_cases<3>()) {
-    const auto fw = detail::decompose<3>(gas, c.wl, c.wr, c.S, c.s_dot);
+    auto fw = detail::decompose<3>(gas, c.wl, c.wr, c.S, c.s_dot);
+    detail::add_einfeldt_speeds<3>(gas, c.wl, c.wr, c.S, c.s_dot, fw);
     const double bp = std::max({0.0, fw.lambda_p, fw.lambda_max_r});
     const double bm = std::min({0.0, fw.lambda_m, fw.lambda_min_l});
     const auto fl = gas.flux_w<3>(c.wl, c.S, c.s_dot);
@@ -75,7 +76,8 @@ TEST_CASE("hllew: equals Roe (no fix) on a subsonic face bounded by the Roe spee
   const auto wl = prim<3>(1.0, {0.4, 0.1, -0.1}, 1.0 / 1.4);
   const auto wr = prim<3>(1.0, {0.2, 0.15, -0.05}, 1.0 / 1.4);
   const vec<double, 3> S{0.8, 0.1, 0.0};
-  const auto fw = detail::decompose<3>(gas, wl, wr, S, 0.0);
+  auto fw = detail::decompose<3>(gas, wl, wr, S, 0.0);
+  detail::add_einfeldt_speeds<3>(gas, wl, wr, S, 0.0, fw);
   REQUIRE(fw.lambda_max_r <= fw.lambda_p);
   REQUIRE(fw.lambda_min_l >= fw.lambda_m);
   const auto fh = hllew_flux<3>(gas, wl, wr, S, 0.0);

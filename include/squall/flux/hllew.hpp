@@ -71,7 +71,8 @@ void hllew_coefficients(const face_waves<Dim, T>& fw, bool antidiffusion, T& a_0
 template <int Dim, class T>
 state<T, Dim> hlle_flux(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr,
                         const vec<T, Dim>& S, const T& s_dot, double /*entropy_fix*/ = 0.1) {
-  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot);
+  detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot);
+  detail::add_einfeldt_speeds<Dim>(gas, wl, wr, S, s_dot, fw);
   T a_0, a_m, a_p;
   detail::hllew_coefficients<Dim>(fw, false, a_0, a_m, a_p);
   return detail::assemble<Dim>(fw, a_0, a_m, a_p);
@@ -86,7 +87,8 @@ template <int Dim, class T>
 state<T, Dim> hllew_flux(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr,
                          const vec<T, Dim>& S, const T& s_dot, double /*entropy_fix*/ = 0.1,
                          bool low_mach = false) {
-  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
+  detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
+  detail::add_einfeldt_speeds<Dim>(gas, wl, wr, S, s_dot, fw);
   T a_0, a_m, a_p;
   detail::hllew_coefficients<Dim>(fw, true, a_0, a_m, a_p);
   return detail::assemble<Dim>(fw, a_0, a_m, a_p);

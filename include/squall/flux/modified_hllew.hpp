@@ -59,7 +59,8 @@ state<T, Dim> modified_hllew_flux(const ideal_gas& gas, const state<T, Dim>& wl,
                                   double entropy_fix = 0.1,
                                   double entropy_threshold = default_entropy_threshold,
                                   bool low_mach = false) {
-  const detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
+  detail::face_waves<Dim, T> fw = detail::decompose<Dim>(gas, wl, wr, S, s_dot, low_mach);
+  detail::add_einfeldt_speeds<Dim>(gas, wl, wr, S, s_dot, fw);
   T r_0, r_m, r_p, h_0, h_m, h_p;
   detail::roe_coefficients<Dim>(fw, entropy_fix, r_0, r_m, r_p);
   detail::hllew_coefficients<Dim>(fw, true, h_0, h_m, h_p);

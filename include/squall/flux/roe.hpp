@@ -18,6 +18,7 @@
 /// eigenvalue is shifted by -s_dot: lambda = theta, theta -+ c|S| with theta = v.S - s_dot.
 
 #include <cstddef>
+#include <limits>
 
 #include "squall/core/scalar.hpp"
 #include "squall/core/small_vector.hpp"
@@ -38,9 +39,12 @@ struct face_waves {
   T lambda_0;               ///< Roe-averaged contravariant speed theta = v.S - s_dot
   T lambda_m;               ///< theta - c|S| (Roe average)
   T lambda_p;               ///< theta + c|S| (Roe average)
-  T lambda_min_l;           ///< theta_l - c_l |S|: one-sided Einfeldt speed, left state
-  T lambda_max_r;           ///< theta_r + c_r |S|: one-sided Einfeldt speed, right state
+  /// theta_l - c_l |S| and theta_r + c_r |S|: Einfeldt's one-sided speeds, NaN until
+  /// add_einfeldt_speeds sets them (the HLLE family only)
+  T lambda_min_l = T(std::numeric_limits<double>::quiet_NaN());
+  T lambda_max_r = T(std::numeric_limits<double>::quiet_NaN());
   T c_area;                 ///< Roe-averaged c |S|
+  T area;                   ///< |S|
 };
 
 /// \brief Rieper's z = min(1, max(M_l, M_r)) of the face (w_l, w_r) primitive; M^2 =
@@ -93,16 +97,27 @@ face_waves<Dim, T> decompose(const ideal_gas& gas, const state<T, Dim>& wl, cons
   const state<T, Dim> fr = gas.flux_w<Dim>(wr, S, s_dot);
   for (std::size_t k = 0; k < n_vars<Dim>; ++k) fw.flux_mean[k] = T(0.5) * (fl[k] + fr[k]);
 
-  // Roe averages.
+  // Roe averages. One division serves the weights and both sides' p / rho: with
+  // r = 1 / (sq_l sq_r (sq_l + sq_r)), 1 / (sq_l + sq_r) = sq_l sq_r r and
+  // wgt_l p_l / rho_l = p_l / (sq_l (sq_l + sq_r)) = p_l sq_r r (and mirrored), so
+  // H~ = gamma/(gamma - 1) (p_l sq_r + p_r sq_l) r + (wgt_l |v_l|^2 + wgt_r |v_r|^2) / 2.
+  // (Divisions and square roots bound the flux kernel's speed: bench/README.md.)
   const T sq_l = squall::sqrt(wl[0]);
   const T sq_r = squall::sqrt(wr[0]);
-  const T inv_sum = T(1.0) / (sq_l + sq_r);
+  const T rho = sq_l * sq_r;
+  const T r = T(1.0) / (rho * (sq_l + sq_r));
+  const T inv_sum = rho * r;
   const T wgt_l = sq_l * inv_sum;
   const T wgt_r = sq_r * inv_sum;
-  const T rho = sq_l * sq_r;
   vec<T, Dim> v;
+  T v2_l = wl[1] * wl[1], v2_r = wr[1] * wr[1];
+  for (int d = 1; d < Dim; ++d) {
+    v2_l += wl[1 + d] * wl[1 + d];
+    v2_r += wr[1 + d] * wr[1 + d];
+  }
   for (int d = 0; d < Dim; ++d) v[d] = wgt_l * wl[1 + d] + wgt_r * wr[1 + d];
-  const T h = wgt_l * gas.total_enthalpy_w<Dim>(wl) + wgt_r * gas.total_enthalpy_w<Dim>(wr);
+  const T h = T(gas.gamma / (gas.gamma - 1.0)) * (wl[p] * sq_r + wr[p] * sq_l) * r +
+              T(0.5) * (wgt_l * v2_l + wgt_r * v2_r);
   const T q2 = dot(v, v);
   const T c2 = T(gas.gamma - 1.0) * (h - T(0.5) * q2);
   const T c = squall::sqrt(c2);
@@ -151,16 +166,24 @@ face_waves<Dim, T> decompose(const ideal_gas& gas, const state<T, Dim>& wl, cons
   fw.lambda_0 = dot(v, S) - s_dot;
   fw.lambda_m = fw.lambda_0 - fw.c_area;
   fw.lambda_p = fw.lambda_0 + fw.c_area;
+  fw.area = area;
+  return fw;
+}
 
+/// \brief Einfeldt's one-sided speeds theta_l - c_l|S| and theta_r + c_r|S| of fw's face
+/// (the HLLE family's b-, b+, hllew.hpp's E1); Roe's flux does not need them, so
+/// decompose leaves them NaN and its two square roots and divisions are spent only here.
+template <int Dim, class T>
+void add_einfeldt_speeds(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr,
+                         const vec<T, Dim>& S, const T& s_dot, face_waves<Dim, T>& fw) {
   T theta_l = wl[1] * S[0];
   T theta_r = wr[1] * S[0];
   for (int d = 1; d < Dim; ++d) {
     theta_l += wl[1 + d] * S[d];
     theta_r += wr[1 + d] * S[d];
   }
-  fw.lambda_min_l = theta_l - s_dot - gas.sound_speed_w<Dim>(wl) * area;
-  fw.lambda_max_r = theta_r - s_dot + gas.sound_speed_w<Dim>(wr) * area;
-  return fw;
+  fw.lambda_min_l = theta_l - s_dot - gas.sound_speed_w<Dim>(wl) * fw.area;
+  fw.lambda_max_r = theta_r - s_dot + gas.sound_speed_w<Dim>(wr) * fw.area;
 }
 
 /// \brief Eq. (R1): F = flux_mean - 1/2 (a_0 wave_0 + a_m wave_m + a_p wave_p).
@@ -174,12 +197,12 @@ state<T, Dim> assemble(const face_waves<Dim, T>& fw, const T& a_0, const T& a_m,
 }
 
 /// \brief Harten's entropy fix: |lambda| where |lambda| >= eps, (lambda^2 + eps^2)/(2 eps)
-/// below (Harten 1983, Eq. 4.5), decided on the real part.
+/// below (Harten 1983, Eq. 4.5), decided on the real part; inv_two_eps = 1/(2 eps) (any
+/// finite value where eps = 0), passed in so the two acoustic waves share one division.
 template <class T>
-T harten_abs(const T& lambda, const T& eps) {
+T harten_abs(const T& lambda, const T& eps, const T& inv_two_eps) {
   const T a = squall::abs(lambda);
-  const T eps_safe = select(greater(eps, T(0.0)), eps, T(1.0));
-  const T smooth = (lambda * lambda + eps * eps) / (T(2.0) * eps_safe);
+  const T smooth = (lambda * lambda + eps * eps) * inv_two_eps;
   return select(less(a, eps), smooth, a);
 }
 
@@ -193,8 +216,9 @@ template <int Dim, class T>
 void roe_coefficients(const face_waves<Dim, T>& fw, double entropy_fix, T& a_0, T& a_m, T& a_p) {
   a_0 = squall::abs(fw.lambda_0);
   const T eps = T(entropy_fix) * (fw.c_area + a_0);
-  a_m = harten_abs(fw.lambda_m, eps);
-  a_p = harten_abs(fw.lambda_p, eps);
+  const T inv_two_eps = T(0.5) / select(greater(eps, T(0.0)), eps, T(1.0));
+  a_m = harten_abs(fw.lambda_m, eps, inv_two_eps);
+  a_p = harten_abs(fw.lambda_p, eps, inv_two_eps);
 }
 
 }  // namespace detail

@@ -99,12 +99,17 @@ struct ideal_gas {
     return flux_w<Dim>(to_primitive<Dim>(u), S, s_dot);
   }
 
-  /// \brief Spectral radius of the flux Jacobian through S: |v.S - s_dot| + c |S|.
+  /// \brief Spectral radius of the flux Jacobian through S: |v.S - s_dot| + c |S|, with
+  /// c |S| = sqrt(gamma p |S|^2 / rho) (one square root, not two: every face's radius
+  /// is computed in the residual's hot loop).
   template <int Dim, class T>
   T max_wave_speed_w(const state<T, Dim>& w, const vec<T, Dim>& S, const T& s_dot) const {
-    T vs = w[1] * S[0];
-    for (int d = 1; d < Dim; ++d) vs += w[1 + d] * S[d];
-    return abs(vs - s_dot) + sound_speed_w<Dim>(w) * norm(S);
+    T vs = w[1] * S[0], s2 = S[0] * S[0];
+    for (int d = 1; d < Dim; ++d) {
+      vs += w[1 + d] * S[d];
+      s2 += S[d] * S[d];
+    }
+    return abs(vs - s_dot) + sqrt(T(gamma) * w[Dim + 1] * s2 / w[0]);
   }
 
   /// \brief Physical entropy measure s = p / rho^gamma (used by the modified HLLEW switch).
