@@ -57,7 +57,6 @@ class direct_rigid_elastic_coupling {
       if (!m.shape) throw std::invalid_argument("direct_rigid_elastic_coupling: a mode has no shape");
       m_shapes.push_back(m.shape);
     }
-    m_cached_shapes = std::make_shared<const cached_mode_shapes<Dim>>(m_shapes);
     const std::size_t r = p.size();
     m_state->q[0] = p.plunge.q0;
     m_state->qdot[0] = p.plunge.qdot0;
@@ -158,35 +157,21 @@ class direct_rigid_elastic_coupling {
     const auto e = m_flow.free_stream().lift_direction();
     for (int c = 0; c < Dim; ++c) up[c] = T(e[c]);
     const auto st = std::static_pointer_cast<const state_type>(m_state);
-    const auto shapes = m_cached_shapes;
-    const auto dist = m_distance;
     const T L(m_ref.length);
-    const double R = m_decay;
-    const std::size_t r = n_rigid();
-    const bool pitch = m_p.pitch.has_value();
-    const point centre = broadcast<T>(m_ref.moment_centre);
-    // sum_i a_i u_i(x0) f(dist / R), a = q or qdot of the elastic modes
-    auto elastic = [st, shapes, dist, R, r](const point& x0, bool rates) {
-      if (shapes->empty()) return point{};
-      return modal_sum<Dim, T>(rates ? st->qdot : st->q, r, *shapes, *dist, R, real_point<Dim>(x0));
-    };
-    auto position = [st, up, L, pitch, centre, elastic](const point& x0, double) {
-      point x = x0 + L * elastic(x0, false);
-      if (pitch) x = centre + rigid_motion<Dim, T>::rotate(x - centre, st->q[1]);
-      return x + (st->q[0] * L) * up;
-    };
-    auto velocity = [st, up, L, pitch, centre, elastic](const point& x0, double) {
-      point v = elastic(x0, true);
-      if (pitch) {
-        rigid_motion<Dim, T> m;
-        m.centre = centre;
-        m.angle = [st](double) { return st->q[1]; };
-        m.angle_rate = [st, L](double) { return st->qdot[1] / L; };  // per solver time unit
-        v = rigid_motion<Dim, T>::rotate(v, st->q[1]) + m.velocity(x0 + L * elastic(x0, false), 0.0);
-      }
-      return v + st->qdot[0] * up;
-    };
-    return node_motion<Dim, T>(position, velocity);
+    // the rigid motion of the deformed grid: pitch about the moment centre, plunge
+    rigid_motion<Dim, T> m;
+    m.centre = broadcast<T>(m_ref.moment_centre);
+    m.direction = up;
+    m.stroke = [st, L](double) { return st->q[0] * L; };
+    m.stroke_rate = [st](double) { return st->qdot[0]; };
+    if (m_p.pitch) {
+      m.angle = [st](double) { return st->q[1]; };
+      m.angle_rate = [st, L](double) { return st->qdot[1] / L; };  // per solver time unit
+    }
+    // the elastic deformation, entries n_rigid() on of q and q'
+    auto d = modal_field<Dim, T>(m_shapes, m_distance, m_decay, L, n_rigid(),
+                                 [st]() -> const auto& { return st->q; }, [st]() -> const auto& { return st->qdot; });
+    return node_motion<Dim, T>(std::move(d), std::move(m));
   }
 
   template <class F>
@@ -214,8 +199,6 @@ class direct_rigid_elastic_coupling {
   section_type m_p;
   std::vector<mode_type> m_modes;
   std::vector<mode_shape<Dim>> m_shapes;
-  /// the shapes with their values cached per point, for every motion() (built once)
-  std::shared_ptr<const cached_mode_shapes<Dim>> m_cached_shapes;
   stepper_type m_stepper;
   std::shared_ptr<state_type> m_state;
   std::shared_ptr<const wall_distance<Dim>> m_distance;

@@ -14,17 +14,12 @@
 /// so shapes must be defined off the wall too (the plate model extrapolates).
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
-#include <mutex>
-#include <shared_mutex>
 #include <stdexcept>
-#include <string>
 #include <type_traits>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "squall/core/scalar.hpp"
@@ -44,41 +39,8 @@ using mode_shape = std::function<svec<double, Dim>(const svec<double, Dim>&)>;
 /// \brief The decay f(s) = 1 - 3 s^2 + 2 s^3 on [0, 1], 0 beyond.
 inline double modal_decay(double s) { return s >= 1.0 ? 0.0 : 1.0 - s * s * (3.0 - 2.0 * s); }
 
-/// \brief A reference point's real part: mode shapes and the wall distance are real
-/// functions of the undisplaced grid (a complex-step run's undisplaced nodes carry no
-/// imaginary part; the step rides on the modal state).
-template <int Dim, class T>
-svec<double, Dim> real_point(const svec<T, Dim>& x) {
-  if constexpr (std::is_same_v<T, double>) {
-    return x;
-  } else {
-    svec<double, Dim> r;
-    for (int c = 0; c < Dim; ++c) r[c] = real_part(x[c]);
-    return r;
-  }
-}
-
-namespace detail {
-/// \brief A point's exact bits as a hash key (the caches below: the same node or face
-/// centre is asked for at every grid update).
-template <int Dim>
-std::array<std::uint64_t, Dim> point_key(const svec<double, Dim>& x) {
-  std::array<std::uint64_t, Dim> k;
-  for (int c = 0; c < Dim; ++c) std::memcpy(&k[std::size_t(c)], &x[c], sizeof(double));
-  return k;
-}
-template <int Dim>
-struct point_key_hash {
-  std::size_t operator()(const std::array<std::uint64_t, Dim>& k) const {
-    std::size_t h = 0;
-    for (auto v : k) h = h * 0x9E3779B97F4A7C15ull + (v ^ (v >> 29));
-    return h;
-  }
-};
-}  // namespace detail
-
-/// \brief Distance from the wall nodes of the undisplaced grid (brute force, cached per
-/// point: the solver asks for the same nodes and face centres at every update).
+/// \brief Distance from the wall nodes of the undisplaced grid (brute force: asked once
+/// per reference point, when the solver samples the deformation, grid_motion.hpp).
 template <int Dim>
 class wall_distance {
  public:
@@ -105,86 +67,45 @@ class wall_distance {
 
   /// \brief Distance of x from the nearest wall node.
   double operator()(const svec<double, Dim>& x) const {
-    const auto k = key(x);
-    {
-      const std::lock_guard<std::mutex> g(m_lock);  // blocks move on several threads
-      if (const auto it = m_cache.find(k); it != m_cache.end()) return it->second;
-    }
     double best = std::numeric_limits<double>::infinity();
     for (const auto& w : m_points) {
       double s = 0.0;
       for (int c = 0; c < Dim; ++c) s += (x[c] - w[c]) * (x[c] - w[c]);
       best = s < best ? s : best;
     }
-    const double d = std::sqrt(best);
-    const std::lock_guard<std::mutex> g(m_lock);
-    m_cache.emplace(k, d);
-    return d;
+    return std::sqrt(best);
   }
 
  private:
-  using key_hash = detail::point_key_hash<Dim>;
-  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) { return detail::point_key<Dim>(x); }
   std::vector<svec<double, Dim>> m_points;
-  mutable std::unordered_map<std::array<std::uint64_t, Dim>, double, key_hash> m_cache;
-  mutable std::mutex m_lock;
 };
 
-/// \brief The mode shapes, their values cached per reference point: the grid moves
-/// through the same nodes and face centres at every update (every subiteration of a
-/// coupled step), and evaluating a plate mode there (its span and chord functions) cost
-/// far more than the flow; the cache returns the same doubles, so the motion is bit for
-/// bit what evaluating the shapes gives. Safe on several threads (blocks move
-/// concurrently): readers share the lock, a miss takes it alone.
-template <int Dim>
-class cached_mode_shapes {
- public:
-  explicit cached_mode_shapes(std::vector<mode_shape<Dim>> shapes) : m_shapes(std::move(shapes)) {}
-  std::size_t size() const { return m_shapes.size(); }
-  bool empty() const { return m_shapes.empty(); }
-  /// \brief u_i(x0) for every mode i, Dim values each (valid while this object lives).
-  const double* at(const svec<double, Dim>& x0) const {
-    const auto k = key(x0);
-    {
-      const std::shared_lock<std::shared_mutex> g(m_lock);
-      if (const auto it = m_cache.find(k); it != m_cache.end()) return it->second.data();
+/// \brief Eq. 4's deformation as a field_deformation (grid_motion.hpp): fields u_i (the
+/// mode shapes), weight f(d(x0) / R), amplitudes entries first + i of q() and rates of
+/// qdot() (functions returning the live modal state's vectors), length L. The shapes are
+/// evaluated only where the weight is not zero.
+template <int Dim, class T, class Q, class Qdot>
+std::shared_ptr<const field_deformation<Dim, T>> modal_field(std::vector<mode_shape<Dim>> shapes,
+                                                             std::shared_ptr<const wall_distance<Dim>> distance,
+                                                             double decay_radius, const T& L, std::size_t first, Q q,
+                                                             Qdot qdot) {
+  if (!(decay_radius > 0.0)) throw std::invalid_argument("modal_field: the decay radius must be > 0");
+  if (!shapes.empty() && !distance) throw std::invalid_argument("modal_field: no wall distance");
+  field_deformation<Dim, T> d;
+  d.fields = shapes.size();
+  d.length = L;
+  d.sample = [shapes = std::move(shapes), distance, decay_radius](const svec<double, Dim>& x0, double* phi) {
+    const double f = modal_decay((*distance)(x0) / decay_radius);
+    if (f == 0.0) return f;
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      const auto u = shapes[i](x0);
+      for (int c = 0; c < Dim; ++c) phi[i * std::size_t(Dim) + std::size_t(c)] = u[c];
     }
-    std::vector<double> v(m_shapes.size() * std::size_t(Dim));
-    for (std::size_t i = 0; i < m_shapes.size(); ++i) {
-      const auto u = m_shapes[i](x0);
-      for (int c = 0; c < Dim; ++c) v[i * std::size_t(Dim) + std::size_t(c)] = u[c];
-    }
-    const std::unique_lock<std::shared_mutex> g(m_lock);
-    return m_cache.emplace(k, std::move(v)).first->second.data();  // node-based: stays put
-  }
-
- private:
-  using key_hash = detail::point_key_hash<Dim>;
-  static std::array<std::uint64_t, Dim> key(const svec<double, Dim>& x) { return detail::point_key<Dim>(x); }
-  std::vector<mode_shape<Dim>> m_shapes;
-  mutable std::unordered_map<std::array<std::uint64_t, Dim>, std::vector<double>, key_hash> m_cache;
-  mutable std::shared_mutex m_lock;
-};
-
-/// \brief sum_i a_i u_i(x0) f(dist / R) in the scalar T of the modal state, a_i the
-/// entries first .. first + n of `a` (q or q'); T = double is the plain sum.
-template <int Dim, class T, class Coordinates>
-svec<T, Dim> modal_sum(const Coordinates& a, std::size_t first, const cached_mode_shapes<Dim>& shapes,
-                       const wall_distance<Dim>& distance, double decay_radius, const svec<double, Dim>& x0) {
-  svec<T, Dim> u{};
-  const double f = modal_decay(distance(x0) / decay_radius);
-  if (f == 0.0) return u;
-  const double* values = nullptr;
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const T& ai = a[first + i];
-    if (ai != T(0.0)) {
-      if (!values) values = shapes.at(x0);
-      svec<double, Dim> ui;
-      for (int c = 0; c < Dim; ++c) ui[c] = values[i * std::size_t(Dim) + std::size_t(c)];
-      u += ai * broadcast<T>(ui);
-    }
-  }
-  return T(f) * u;
+    return f;
+  };
+  d.amplitude = [q, first](std::size_t k, double) { return T(q()[first + k]); };
+  d.rate = [qdot, first](std::size_t k, double) { return T(qdot()[first + k]); };
+  return std::make_shared<const field_deformation<Dim, T>>(std::move(d));
 }
 
 /// \brief The node motion of modal coordinates q(t), q'(t) read from `state` (shared with
@@ -195,14 +116,10 @@ template <int Dim, class State>
 auto modal_motion(std::shared_ptr<const State> state, std::vector<mode_shape<Dim>> modes,
                   std::shared_ptr<const wall_distance<Dim>> distance, double decay_radius, double L) {
   using T = std::remove_cvref_t<decltype(state->q[0])>;
-  using point = svec<T, Dim>;
   if (!(decay_radius > 0.0)) throw std::invalid_argument("modal_motion: the decay radius must be > 0");
-  auto shapes = std::make_shared<const cached_mode_shapes<Dim>>(std::move(modes));
-  auto sum = [state, shapes, distance, decay_radius](const point& x, bool rates) {
-    return modal_sum<Dim, T>(rates ? state->qdot : state->q, 0, *shapes, *distance, decay_radius, real_point<Dim>(x));
-  };
-  return node_motion<Dim, T>([sum, L](const point& x, double) { return x + T(L) * sum(x, false); },
-                             [sum](const point& x, double) { return sum(x, true); });
+  return node_motion<Dim, T>(modal_field<Dim, T>(
+      std::move(modes), std::move(distance), decay_radius, T(L), 0, [state]() -> const auto& { return state->q; },
+      [state]() -> const auto& { return state->qdot; }));
 }
 
 }  // namespace squall

@@ -481,6 +481,7 @@ class euler_solver {
     if (m_reference.empty()) m_reference = m_blocks;
     m_motion = std::move(m);
     m_moving = true;
+    m_samples.assign(m_motion.deformation ? m_blocks.size() : 0, std::nullopt);  // sampled at the first update
     update_grid();
   }
 
@@ -691,13 +692,24 @@ class euler_solver {
     m_sdot.resize(m_blocks.size());
     for_blocks([&](std::size_t b) {
       auto& B = m_blocks[b];
-      if (m_moving) move_block(m_reference[b], m_motion, m_time, B);
+      // a deformation's fields at the block's reference nodes and face centres, once
+      const block_deformation_samples<Dim>* S = nullptr;
+      if (m_moving && m_motion.deformation) {
+        if (!m_samples[b]) m_samples[b].emplace(*m_motion.deformation, m_reference[b]);
+        S = &*m_samples[b];
+      }
+      if (m_moving) move_block(m_reference[b], m_motion, m_time, B, S ? &S->nodes : nullptr);
       const auto motion = m_motion.at(m_time);
       for (int d = 0; d < Dim; ++d) {
         m_sdot[b][d].assign(B.n_padded(), Real(0.0));
         for_each_face(B, d, [&](int i, int j, int k, std::ptrdiff_t p) {
           svec<Real, Dim> v{};
-          if (m_moving) v = motion.velocity(m_reference[b].face_centre(d, i, j, k));
+          if (S) {
+            v = motion.velocity(m_reference[b].face_centre(d, i, j, k), S->faces[std::size_t(d)],
+                                face_number(B, d, i, j, k));
+          } else if (m_moving) {
+            v = motion.velocity(m_reference[b].face_centre(d, i, j, k));
+          }
           if (m_gust) v -= m_gust(B.face_centre(d, i, j, k), m_time);
           Real sd(0.0);
           for (int c = 0; c < Dim; ++c) sd += v[c] * B.face(d, c, p);
@@ -848,6 +860,8 @@ class euler_solver {
   std::vector<std::vector<Real>> m_voln, m_volnm1;  ///< cell volumes at t^n, t^{n-1}
   std::vector<block<Dim, Real>> m_reference;       ///< undisplaced grid of a moving run
   node_motion<Dim, Real> m_motion;
+  /// a deforming motion's fields at each block's reference nodes and face centres
+  std::vector<std::optional<block_deformation_samples<Dim>>> m_samples;
   bool m_moving = false;
   gust_function m_gust;
   std::vector<face_rates<Dim, Real>> m_sdot;
