@@ -317,7 +317,9 @@ struct node_motion {
 
   /// \brief The motion at time t, for many points: a rigid motion's frame (one cosine
   /// and sine for the whole grid) and a deformation's amplitudes, else the two functions
-  /// at t. Same values as position(x0, t) and velocity(x0, t), bit for bit.
+  /// at t. The arithmetic of position(x0, t) and velocity(x0, t), compiled in another
+  /// place (with FMA the compiler may contract a product and a sum in one and not in the
+  /// other: an ulp; tests/mesh/test_modal_deformation.cpp).
   struct at_time {
     const node_motion* m;
     double t;
