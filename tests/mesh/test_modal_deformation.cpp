@@ -264,3 +264,47 @@ TEST_CASE("modal deformation samples in complex arithmetic: real parts are the d
   CHECK(err_re < 1e-15);
   CHECK(err_im < 1e-14);
 }
+
+TEST_CASE("wall distance: the k-d tree's nearest wall node is the scan's, to the bit") {
+  biconvex_spec sp;
+  sp.thickness = 0.06;  // a curved wall
+  const auto g = extrude(biconvex_hgrid(sp), 5, 0.8);
+  const wall_distance<3> dist(g.blocks, g.patches);
+  // the wall nodes, each once, by a scan of the lower block's jmax and the upper's jmin
+  std::vector<svec<double, 3>> wall;
+  for (const auto& p : g.patches) {
+    if (p.type != bc_type::wall) continue;
+    const auto& B = g.blocks[std::size_t(p.block)];
+    const int j = p.face.side == 0 ? 0 : B.n(1);
+    for (int k = 0; k <= B.n(2); ++k)
+      for (int i = p.cells[0][0]; i <= p.cells[0][1] + 1; ++i) wall.push_back(B.node(i, j, k));
+  }
+  std::sort(wall.begin(), wall.end());
+  wall.erase(std::unique(wall.begin(), wall.end()), wall.end());
+  CHECK(dist.size() == wall.size());
+  auto scan = [&](const svec<double, 3>& x) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& w : wall) {
+      double s = 0.0;
+      for (int c = 0; c < 3; ++c) s += (x[c] - w[c]) * (x[c] - w[c]);
+      best = s < best ? s : best;
+    }
+    return std::sqrt(best);
+  };
+  // every grid node, and points on a lattice through and beyond the domain
+  std::size_t n = 0, differ = 0;
+  for (const auto& B : g.blocks)
+    for (std::size_t p = 0; p < B.n_nodes(); ++p, ++n) {
+      const svec<double, 3> x{B.coords(0)[p], B.coords(1)[p], B.coords(2)[p]};
+      differ += dist(x) != scan(x);
+    }
+  for (int a = 0; a < 13; ++a)
+    for (int b = 0; b < 11; ++b)
+      for (int c = 0; c < 7; ++c, ++n) {
+        const svec<double, 3> x{-1.5 + 0.29 * a, -2.5 + 0.47 * b, -0.3 + 0.23 * c};
+        differ += dist(x) != scan(x);
+      }
+  MESSAGE(wall.size() << " wall nodes, " << n << " points, " << differ << " distances differ from the scan");
+  CHECK(differ == 0);
+  for (const auto& w : wall) CHECK(dist(w) == 0.0);
+}

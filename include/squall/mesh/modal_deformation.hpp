@@ -13,7 +13,9 @@
 /// evaluated at the node itself (a Kirchhoff plate moves through its thickness as one),
 /// so shapes must be defined off the wall too (the plate model extrapolates).
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -39,8 +41,14 @@ using mode_shape = std::function<svec<double, Dim>(const svec<double, Dim>&)>;
 /// \brief The decay f(s) = 1 - 3 s^2 + 2 s^3 on [0, 1], 0 beyond.
 inline double modal_decay(double s) { return s >= 1.0 ? 0.0 : 1.0 - s * s * (3.0 - 2.0 * s); }
 
-/// \brief Distance from the wall nodes of the undisplaced grid (brute force: asked once
-/// per reference point, when the solver samples the deformation, grid_motion.hpp).
+/// \brief Distance from the wall nodes of the undisplaced grid: asked once per reference
+/// point, when the solver samples the deformation (grid_motion.hpp), and exact: the
+/// nearest node's distance, found in a k-d tree (Friedman, Bentley & Finkel 1977) over
+/// the distinct wall nodes instead of a scan of them all (the scan was most of a flexible
+/// SST run's set-up). A subtree is skipped only when the squared distance to its
+/// splitting plane already exceeds the best one: every node in it is at least that far
+/// in the rounded arithmetic too (rounding is monotonic), so the minimum, and the
+/// distance returned, are the scan's to the bit.
 template <int Dim>
 class wall_distance {
  public:
@@ -63,21 +71,74 @@ class wall_distance {
       });
     }
     if (m_points.empty()) throw std::invalid_argument("wall_distance: the grid has no wall patch");
+    // a node shared by n wall faces was listed n times
+    std::sort(m_points.begin(), m_points.end());
+    m_points.erase(std::unique(m_points.begin(), m_points.end()), m_points.end());
+    m_axis.assign(m_points.size(), 0);
+    build(0, m_points.size());
   }
 
   /// \brief Distance of x from the nearest wall node.
   double operator()(const svec<double, Dim>& x) const {
     double best = std::numeric_limits<double>::infinity();
-    for (const auto& w : m_points) {
-      double s = 0.0;
-      for (int c = 0; c < Dim; ++c) s += (x[c] - w[c]) * (x[c] - w[c]);
-      best = s < best ? s : best;
-    }
+    nearest(x, 0, m_points.size(), best);
     return std::sqrt(best);
   }
 
+  /// \brief The distinct wall nodes.
+  std::size_t size() const { return m_points.size(); }
+
  private:
-  std::vector<svec<double, Dim>> m_points;
+  static constexpr std::size_t leaf = 8;
+
+  static double distance2(const svec<double, Dim>& x, const svec<double, Dim>& w) {
+    double s = 0.0;
+    for (int c = 0; c < Dim; ++c) s += (x[c] - w[c]) * (x[c] - w[c]);
+    return s;
+  }
+
+  // points [lo, hi): the median along the widest axis at mid = (lo + hi) / 2, the points
+  // before it not above it and those after not below (std::nth_element), m_axis[mid] the axis
+  void build(std::size_t lo, std::size_t hi) {
+    if (hi - lo <= leaf) return;
+    svec<double, Dim> a = m_points[lo], b = m_points[lo];
+    for (std::size_t p = lo; p < hi; ++p)
+      for (int c = 0; c < Dim; ++c) {
+        a[c] = std::min(a[c], m_points[p][c]);
+        b[c] = std::max(b[c], m_points[p][c]);
+      }
+    int axis = 0;
+    for (int c = 1; c < Dim; ++c)
+      if (b[c] - a[c] > b[axis] - a[axis]) axis = c;
+    const std::size_t mid = lo + (hi - lo) / 2;
+    std::nth_element(m_points.begin() + std::ptrdiff_t(lo), m_points.begin() + std::ptrdiff_t(mid),
+                     m_points.begin() + std::ptrdiff_t(hi),
+                     [axis](const svec<double, Dim>& p, const svec<double, Dim>& q) { return p[axis] < q[axis]; });
+    m_axis[mid] = axis;
+    build(lo, mid);
+    build(mid + 1, hi);
+  }
+
+  void nearest(const svec<double, Dim>& x, std::size_t lo, std::size_t hi, double& best) const {
+    if (hi - lo <= leaf) {
+      for (std::size_t p = lo; p < hi; ++p) {
+        const double s = distance2(x, m_points[p]);
+        best = s < best ? s : best;
+      }
+      return;
+    }
+    const std::size_t mid = lo + (hi - lo) / 2;
+    const int axis = m_axis[mid];
+    const double s = distance2(x, m_points[mid]);
+    best = s < best ? s : best;
+    const double off = x[axis] - m_points[mid][axis];  // to the splitting plane
+    const bool below = off < 0.0;
+    nearest(x, below ? lo : mid + 1, below ? mid : hi, best);
+    if (off * off <= best) nearest(x, below ? mid + 1 : lo, below ? hi : mid, best);
+  }
+
+  std::vector<svec<double, Dim>> m_points;  ///< distinct, in k-d tree order
+  std::vector<int> m_axis;                  ///< splitting axis, at each subtree's median
 };
 
 /// \brief Eq. 4's deformation as a field_deformation (grid_motion.hpp): fields u_i (the
