@@ -51,26 +51,69 @@ std::vector<elastic_mode<Dim, T>> modes_cast(const std::vector<elastic_mode<Dim,
   return out;
 }
 
+/// \brief The mode shapes at the wall face centres of the undisplaced grid, in the order
+/// a flow's each_wall_face_force visits them, evaluated at the first visit and kept: the
+/// generalised forces need them at every subiteration (a plate mode's span and chord
+/// functions cost more there than the sum). A visit whose point is not the one kept
+/// (another grid) evaluates the shapes again.
+template <int Dim>
+class wall_mode_shapes {
+ public:
+  explicit wall_mode_shapes(std::vector<mode_shape<Dim>> shapes) : m_shapes(std::move(shapes)) {}
+  std::size_t size() const { return m_shapes.size(); }
+  /// \brief u_i(x)[c] at [i Dim + c], x the n-th face centre visited (valid until the
+  /// next call).
+  const double* at(std::size_t n, const svec<double, Dim>& x) {
+    const std::size_t m = m_shapes.size() * std::size_t(Dim);
+    if (n < m_points.size() && m_points[n] == x) return m_values.data() + n * m;
+    if (n >= m_points.size()) {
+      m_points.resize(n + 1);
+      m_values.resize((n + 1) * m);
+    }
+    m_points[n] = x;
+    for (std::size_t i = 0; i < m_shapes.size(); ++i) {
+      const auto u = m_shapes[i](x);
+      for (int c = 0; c < Dim; ++c) m_values[n * m + i * std::size_t(Dim) + std::size_t(c)] = u[c];
+    }
+    return m_values.data() + n * m;
+  }
+
+ private:
+  std::vector<mode_shape<Dim>> m_shapes;
+  std::vector<svec<double, Dim>> m_points;
+  std::vector<double> m_values;
+};
+
 /// \brief The generalised force coefficients Cq_i = sum df . u_i(x_ref) / (q_inf S) of
 /// the flow's present state (refresh: recompute the primitive variables first), in the
-/// flow's scalar (the shapes are real, evaluated at Re x_ref).
-template <int Dim, class Flow, class Shapes>
-auto generalised_force_coefficients(Flow& flow, const Shapes& shapes, const reference_values<Dim>& ref,
+/// flow's scalar (the shapes are real, evaluated at Re x_ref), the shapes' values kept in
+/// `shapes` for the next call.
+template <int Dim, class Flow>
+auto generalised_force_coefficients(Flow& flow, wall_mode_shapes<Dim>& shapes, const reference_values<Dim>& ref,
                                     bool refresh = true) {
   using R = typename Flow::real_type;
   std::vector<R> f(shapes.size(), R(0.0));
+  std::size_t n = 0;
   flow.each_wall_face_force(
       [&](const svec<R, Dim>& x, const vec<R, Dim>& df) {
+        const double* u = shapes.at(n++, real_point<Dim>(x));
         for (std::size_t i = 0; i < shapes.size(); ++i) {
-          const auto u = shapes[i](real_point<Dim>(x));
           R w(0.0);
-          for (int c = 0; c < Dim; ++c) w += df[c] * u[c];
+          for (int c = 0; c < Dim; ++c) w += df[c] * u[i * std::size_t(Dim) + std::size_t(c)];
           f[i] += w;
         }
       },
       refresh);
   for (auto& v : f) v /= 0.5 * ref.area;  // q_inf = 1/2 in the solver's units
   return f;
+}
+
+/// \brief The same from the shape functions (evaluated at every wall face).
+template <int Dim, class Flow>
+auto generalised_force_coefficients(Flow& flow, const std::vector<mode_shape<Dim>>& shapes,
+                                    const reference_values<Dim>& ref, bool refresh = true) {
+  wall_mode_shapes<Dim> s(shapes);
+  return generalised_force_coefficients<Dim>(flow, s, ref, refresh);
 }
 
 /// \brief Eq. 5's coefficients of a mode line q'' + 2 zeta w q' + w^2 q = C (coefficient
@@ -105,7 +148,8 @@ class direct_modal_coupling {
       if (!m.shape) throw std::invalid_argument("direct_modal_coupling: a mode has no shape");
       m_shapes.push_back(m.shape);
     }
-    m_cq0 = generalised_force_coefficients<Dim>(m_flow, m_shapes, m_ref);
+    m_wall_shapes = wall_mode_shapes<Dim>(m_shapes);
+    m_cq0 = generalised_force_coefficients<Dim>(m_flow, m_wall_shapes, m_ref);
     m_cq = m_cq0;
     m_coeff = m_flow.forces(m_ref);
     for (std::size_t i = 0; i < m_modes.size(); ++i) {
@@ -127,7 +171,7 @@ class direct_modal_coupling {
     for (int p = 0; p < subiterations; ++p) {
       res = m_flow.subiterate();
       m_coeff = m_flow.forces(m_ref);
-      m_cq = generalised_force_coefficients<Dim>(m_flow, m_shapes, m_ref, false);
+      m_cq = generalised_force_coefficients<Dim>(m_flow, m_wall_shapes, m_ref, false);
       for (std::size_t i = 0; i < m_modes.size(); ++i) force[i] = m_cq[i] - m_cq0[i];
       m_stepper.subiterate(*m_state, force);
       guard([&] { m_flow.refresh_motion(); });
@@ -168,6 +212,7 @@ class direct_modal_coupling {
   reference_values<Dim> m_ref;
   std::vector<mode_type> m_modes;
   std::vector<mode_shape<Dim>> m_shapes;
+  wall_mode_shapes<Dim> m_wall_shapes{{}};  ///< the shapes at the wall faces, kept
   stepper_type m_stepper;
   std::shared_ptr<state_type> m_state;
   std::vector<real_type> m_cq0, m_cq;

@@ -72,7 +72,8 @@ class direct_rigid_elastic_coupling {
     if (!(decay_radius > 0.0)) throw std::invalid_argument("direct_rigid_elastic_coupling: the decay radius must be > 0");
     m_decay = decay_radius;
     if (!m_modes.empty()) {  // without elastic modes: direct_rigid_coupling's arithmetic, untouched
-      m_cq0 = generalised_force_coefficients<Dim>(m_flow, m_shapes, m_ref);
+      m_wall_shapes = wall_mode_shapes<Dim>(m_shapes);
+      m_cq0 = generalised_force_coefficients<Dim>(m_flow, m_wall_shapes, m_ref);
       m_cq = m_cq0;
       m_distance = std::make_shared<const wall_distance<Dim>>(m_flow.blocks(), m_flow.patches());
     }
@@ -90,7 +91,7 @@ class direct_rigid_elastic_coupling {
     for (int k = 0; k < subiterations; ++k) {
       res = m_flow.subiterate();
       m_coeff = pitched_body_axes(m_flow.forces(m_ref), theta());
-      if (!m_modes.empty()) m_cq = generalised_force_coefficients<Dim>(m_flow, m_shapes, m_ref, false);
+      if (!m_modes.empty()) m_cq = generalised_force_coefficients<Dim>(m_flow, m_wall_shapes, m_ref, false);
       m_force[0] = m_coeff.CL - m_p.plunge.c0;
       if (m_p.pitch) m_force[1] = m_coeff.CM - m_p.pitch->c0;
       for (std::size_t i = 0; i < m_modes.size(); ++i) m_force[r + i] = m_cq[i] - m_cq0[i];
@@ -199,6 +200,7 @@ class direct_rigid_elastic_coupling {
   section_type m_p;
   std::vector<mode_type> m_modes;
   std::vector<mode_shape<Dim>> m_shapes;
+  wall_mode_shapes<Dim> m_wall_shapes{{}};  ///< the shapes at the wall faces, kept
   stepper_type m_stepper;
   std::shared_ptr<state_type> m_state;
   std::shared_ptr<const wall_distance<Dim>> m_distance;
