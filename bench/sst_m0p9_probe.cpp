@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
   st.cfl_ramp_iterations = int(a["ramp"]);
   st.omega = a["omega"];
   euler_solver<3> s(g.blocks, g.patches, freestream<double, 3>{a["mach"], a["alpha"] * M_PI / 180.0}, d, st);
+  s.keep_residual(true);  // r(b) after iterate() below
   std::printf("grid: %zu cells, %zu blocks\n", s.n_cells(), s.blocks().size());
   const auto rv = sst_reference_values();
   const reference_values<3> ref{rv.length, rv.area, rv.moment_centre};

@@ -124,6 +124,8 @@ TEST_CASE("steady Euler on 8 blocks: the distributed history is the serial one, 
   CHECK(hs.res.back() < 0.1 * hs.res.front());  // it iterates: the residual fell
   require_histories_equal(hs, hd);
   CHECK(same_local_state(serial, dist));
+  serial.residual();  // iterate() wrote dQ over R
+  dist.residual();
   CHECK(dist.residual_max() == serial.residual_max());
   // final forces with refreshed halos, then every block gathered on every rank
   const auto cs = serial.forces(quarter_chord<2>(), true);

@@ -130,6 +130,30 @@ TEST_CASE("complex storage preserves the free stream, both parts") {
   CHECK(s.residual_norm_imag() / cs_step < 1e-12);
 }
 
+TEST_CASE("residual_norm_imag after iterate() is the norm of the R the sweeps then wrote dQ over") {
+  std::vector<block<2>> blocks{test::mapped_block<2>({8, 8, 1}, {0.0, 0.0}, {1.0, 1.0}, 0.05, 0.3, 3)};
+  auto make = [&] {
+    euler_solver<2, cplx> s(convert_blocks<cplx>(blocks), farfield_all<2>(), {cplx(0.5), cplx(0.1, cs_step)},
+                            discretisation{});
+    s.q(0)(0, blocks[0].idx(3, 4)) *= cplx(1.05, cs_step);  // a bump, with a derivative
+    return s;
+  };
+  auto kept = make(), over = make();
+  kept.keep_residual(true);
+  for (int it = 0; it < 3; ++it) {
+    CHECK(kept.iterate() == over.iterate());
+    double sum = 0.0;
+    kept.each_cell(0, [&](std::ptrdiff_t p, int, int, int) {
+      const double x = (kept.r(0)(0, p) / kept.blocks()[0].volume(p)).imag();
+      sum += x * x;
+    });
+    CHECK(over.residual_norm_imag() > 0.0);
+    CHECK(over.residual_norm_imag() == std::sqrt(sum / double(kept.n_cells())));
+    CHECK(kept.residual_norm_imag() == over.residual_norm_imag());
+  }
+  CHECK(kept.q(0) == over.q(0));
+}
+
 TEST_CASE("complex step of the steady solver: supersonic biconvex, M 2, alpha 1 deg") {
   for (auto f : {flux_type::roe, flux_type::modified_hllew})
     test::check_case<2>("biconvex M 2", test::biconvex_case(f), test::parameter::alpha, 1e-6, 1e-6, 1500);

@@ -2,6 +2,8 @@
 // links carry the flux stencil across cuts exactly; only the LU-SGS path differs).
 #include <doctest/doctest.h>
 
+#include <cstring>
+
 #include "squall/mesh/generators.hpp"
 #include "squall/mesh/split.hpp"
 #include "squall/solver/steady_solver.hpp"
@@ -82,13 +84,14 @@ TEST_CASE("a 3D ramp split along every direction gives the single-block solution
   CHECK(std::fabs(c1.CM - cn.CM) < 1e-10);
 }
 
-TEST_CASE("r(b) holds the R whose norm iterate() returned, per block") {
+TEST_CASE("r(b) holds the R whose norm iterate() returned, per block, when R is kept") {
   // the M 0.9 stall probe (bench/sst_m0p9_probe.cpp) reads where the residual sits from it
   ramp_spec sp;
   sp.ni = 12;
   sp.nj = 6;
   auto g = split_block(compression_ramp_3d(sp, 3, 0.2), 0, 0, 2);
   euler_solver<3> s(g.blocks, g.patches, {2.0, 0.0}, discretisation{}, steady_settings{});
+  s.keep_residual(true);
   for (int it = 0; it < 3; ++it) {
     const double r = s.iterate();
     double sum = 0.0;
@@ -99,5 +102,45 @@ TEST_CASE("r(b) holds the R whose norm iterate() returned, per block") {
       });
     CHECK(r > 0.0);
     CHECK(std::sqrt(sum / double(s.n_cells())) == doctest::Approx(r).epsilon(1e-13));
+  }
+}
+
+TEST_CASE("dQ written over R: the iterations, norms and divergence errors of a solver keeping R, bit for bit") {
+  ramp_spec sp;
+  sp.ni = 12;
+  sp.nj = 6;
+  auto g = split_block(compression_ramp_3d(sp, 3, 0.2), 0, 0, 2);
+  euler_solver<3> kept(g.blocks, g.patches, {2.0, 0.0}, discretisation{}, steady_settings{});
+  euler_solver<3> over(g.blocks, g.patches, {2.0, 0.0}, discretisation{}, steady_settings{});
+  kept.keep_residual(true);
+  CHECK(kept.keeps_residual());
+  CHECK(!over.keeps_residual());
+  for (int it = 0; it < 4; ++it) CHECK(kept.iterate() == over.iterate());
+  for (std::size_t b = 0; b < g.blocks.size(); ++b) CHECK(kept.q(b) == over.q(b));
+  CHECK_THROWS_AS((void)over.r(0), std::logic_error);  // its storage holds dQ now
+  CHECK_THROWS_AS((void)over.residual_max(), std::logic_error);
+  CHECK(kept.residual_max() > 0.0);
+  over.residual();
+  kept.residual();
+  for (std::size_t b = 0; b < g.blocks.size(); ++b) CHECK(kept.r(b) == over.r(b));
+  // a negative density in the second block: R is not finite there, and the error (found
+  // in an R recomputed after the sweeps overwrote it) names the same cell
+  for (auto* s : {&kept, &over}) s->q(1)(0, g.blocks[1].idx(2, 1, 1)) = -1.0;
+  std::string what[2];
+  int block[2] = {-1, -1};
+  for (int m = 0; m < 2; ++m) try {
+      (m == 0 ? kept : over).iterate();
+    } catch (const divergence_error& e) {
+      what[m] = e.what();
+      block[m] = e.block;
+    }
+  MESSAGE(what[1]);
+  CHECK(what[1].find("the residual is not finite") != std::string::npos);
+  CHECK(what[0] == what[1]);
+  CHECK(block[0] == 1);
+  CHECK(block[1] == 1);
+  for (std::size_t b = 0; b < g.blocks.size(); ++b) {  // bitwise: R holds NaNs now
+    const auto x = kept.r(b).raw(), y = over.r(b).raw();
+    CHECK(std::memcmp(x.data(), y.data(), x.size_bytes()) == 0);
   }
 }

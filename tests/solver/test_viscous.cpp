@@ -324,6 +324,7 @@ couette_result run_couette(int nj, double stretch, viscous_terms terms = viscous
   st.cfl_ramp_iterations = 20;
   euler_solver<Dim> s({B}, patches, {mach, 0.0}, disc, st, ideal_gas{}, periodic);
   s.set_viscous(vs);
+  s.keep_residual(true);  // residual_max() after iterate() below
   auto lift = [](const state<double, 2>& w2) {  // (rho, u, v, p) -> Dim
     state<double, Dim> w{};
     w[0] = w2[0];

@@ -63,7 +63,10 @@ template <int Dim, class T>
 /// iteration's -R without a pass negating R and one restoring it) on one block; diag
 /// holds D per padded cell; the off-diagonal terms are scaled by offdiag_scale (phi^i =
 /// 1/(1+phi) in Eq. 2). Only the interior of dq is written (each cell by the forward
-/// sweep before any cell reads it); its halos are never read.
+/// sweep before any cell reads it); its halos are never read. rhs and dq may be the same
+/// field (the steady solver writes dQ over R): the forward sweep reads a cell's rhs only
+/// in its line's batched pass, before the line's recursion writes any of its cells, and
+/// no cell reads another's rhs.
 ///
 /// By i-lines: a line's terms from the neighbouring lines along j and k (final already)
 /// and F(q) of its i-neighbours go in batches along i (core/simd_access.hpp); only the

@@ -72,7 +72,6 @@ class euler_solver {
       m_q[b] = field_type(np);
       m_w[b] = field_type(np);
       m_r[b] = field_type(np);
-      m_dq[b] = field_type(np);
       m_diag[b].assign(np, Real(1.0));
     }
     m_ctx.gas = &m_gas;
@@ -91,7 +90,24 @@ class euler_solver {
   field_type& q(std::size_t b) { return m_q[b]; }
   const field_type& q(std::size_t b) const { return m_q[b]; }
   const field_type& w(std::size_t b) const { return m_w[b]; }
-  const field_type& r(std::size_t b) const { return m_r[b]; }
+  /// \brief R of block b from the last residual(), or from the last iterate() when the
+  /// residual is kept (keep_residual); otherwise its storage holds dQ and this throws
+  /// std::logic_error.
+  const field_type& r(std::size_t b) const {
+    require_residual("r(b)");
+    return m_r[b];
+  }
+  /// \brief Whether iterate() keeps R apart from dQ (false, the default: the LU-SGS
+  /// sweeps write dQ over R, one field less per block: bench/README.md, session 7). Keep
+  /// it to read r(b) or residual_max() after iterate(); the iteration is the same bits.
+  void keep_residual(bool keep) {
+    m_keep_r = keep;
+    m_dq.assign(m_blocks.size(), field_type());
+    if (keep)
+      for (const std::size_t b : m_local) m_dq[b] = field_type(m_blocks[b].n_padded());
+    m_r_is_residual = false;
+  }
+  bool keeps_residual() const { return m_keep_r; }
   int iteration() const { return m_iter; }
   std::size_t n_cells() const {
     std::size_t n = 0;
@@ -159,7 +175,7 @@ class euler_solver {
         const std::size_t np = m_blocks[b].n_padded();
         m_w[b] = field_type(np);
         m_r[b] = field_type(np);
-        m_dq[b] = field_type(np);
+        if (m_keep_r) m_dq[b] = field_type(np);
         m_diag[b].assign(np, Real(1.0));
       }
     m_comm.reset();
@@ -250,6 +266,8 @@ class euler_solver {
   void residual() {
     update_primitive();
     for_blocks([&](std::size_t b) { block_residual(b); });
+    m_r_is_residual = true;
+    m_res_imag.reset();
   }
 
   /// \brief RMS over all cells of the density residual per unit volume.
@@ -267,24 +285,23 @@ class euler_solver {
   /// h times the residual of the linear problem the derivative solves; the LU-SGS
   /// iteration converges it at the asymptotic rate of the real part, and a driver should
   /// iterate until both drops (residual_norm and this one, each relative to its first
-  /// value) are reached. Read it after iterate() or residual(): it uses the stored R.
+  /// value) are reached. Read it after iterate() (which takes it from R before its sweeps
+  /// write dQ over R) or residual().
   double residual_norm_imag() const {
     if constexpr (!scalar_traits<Real>::is_complex) {
       return 0.0;
     } else {
+      if (m_res_imag) return *m_res_imag;
+      require_residual("residual_norm_imag()");
       std::vector<double> s(m_blocks.size(), 0.0);
-      for_blocks([&](std::size_t b) {
-        each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-          const double x = (m_r[b](0, p) / m_blocks[b].volume(p)).imag();
-          s[b] += x * x;
-        });
-      });
+      for_blocks([&](std::size_t b) { add_imag_density_residual_sum2(b, s[b]); });
       return rms_over_cells(s);
     }
   }
 
   /// \brief Largest |R_v / V| over all cells and variables (free-stream checks).
   double residual_max() const {
+    require_residual("residual_max()");
     double m = 0.0;
     for (const std::size_t b : m_local)
       each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
@@ -299,14 +316,16 @@ class euler_solver {
   double iterate() {
     update_primitive();
     const double cfl = current_cfl();
-    std::vector<double> s(m_blocks.size(), 0.0);
+    std::vector<double> s(m_blocks.size(), 0.0), s_im(scalar_traits<Real>::is_complex ? m_blocks.size() : 0, 0.0);
     std::vector<char> ok(m_blocks.size(), 1);
     // one pass of the threads over the blocks from the halos to the checked new state:
     // fewer barriers, and each block's R, radii and D are still in cache for its sweeps
-    // (session 6 of bench/README.md); the norm and the check act after all blocks
+    // (session 6 of bench/README.md); the norm and the check act after all blocks. The
+    // norms read R before the sweeps write dQ over it (unless R is kept apart).
     for_blocks([&](std::size_t b) {
       block_residual(b);
       add_density_residual_sum2(b, s[b]);
+      if constexpr (scalar_traits<Real>::is_complex) add_imag_density_residual_sum2(b, s_im[b]);
       const auto& B = m_blocks[b];
       each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
         T sum(0.0);
@@ -315,10 +334,12 @@ class euler_solver {
         // V/dt = (1/2) sum lambda / CFL  (local time step dt = CFL V / (sum lambda / 2))
         simd_store(m_diag[b].data() + p, T(0.5) * sum * T(1.0 / cfl + m_set.omega));
       });
-      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b], 1.0, nullptr, true);  // dq from -R
+      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], dq(b), 1.0, nullptr, true);  // dq from -R
       ok[b] = states_ok(b);
     });
+    m_r_is_residual = m_keep_r;
     const double res = rms_over_cells(s);  // residual_norm()
+    if constexpr (scalar_traits<Real>::is_complex) m_res_imag = rms_over_cells(s_im);  // residual_norm_imag()
     if (!std::isfinite(res)) throw_divergence_anywhere();
     apply_update(ok);
     ++m_iter;
@@ -397,9 +418,11 @@ class euler_solver {
           m_r[b](v, p) = Real(-phi_i) * unsteady;
         }
       });
-      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], m_dq[b], phi_i, sd);
+      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], dq(b), phi_i, sd);
       ok[b] = states_ok(b);
     });
+    m_r_is_residual = false;  // it holds the right-hand side of Eq. 2, or dQ
+    m_res_imag.reset();
     apply_update(ok);
     m_step_res.push_back(rms_over_cells(s2));
     return m_step_res.back();
@@ -616,7 +639,7 @@ class euler_solver {
     m_q[b] = field_type();
     m_w[b] = field_type();
     m_r[b] = field_type();
-    m_dq[b] = field_type();
+    if (m_keep_r) m_dq[b] = field_type();
     m_diag[b] = {};
     m_lam[b] = {};
     if (!m_qn.empty()) {
@@ -715,6 +738,27 @@ class euler_solver {
     m_viscous.add_block_residual(b, m_blocks, m_w, m_r, m_lam);
   }
 
+  /// dQ of block b: its own field when R is kept, else R's storage (the sweeps read a
+  /// cell's R before they write its dQ: lusgs.hpp).
+  field_type& dq(std::size_t b) { return m_keep_r ? m_dq[b] : m_r[b]; }
+  const field_type& dq(std::size_t b) const { return m_keep_r ? m_dq[b] : m_r[b]; }
+
+  void require_residual(const char* what) const {
+    if (!m_r_is_residual)
+      throw std::logic_error(std::string("euler_solver::") + what +
+                             ": R is not stored (iterate() wrote dQ over it, or a subiteration its right-hand "
+                             "side): call residual() first, or keep_residual(true) before iterating");
+  }
+
+  /// s += (Im R_rho / V)^2 over block b's cells, in cell order (residual_norm_imag's term).
+  void add_imag_density_residual_sum2(std::size_t b, double& s) const {
+    if constexpr (scalar_traits<Real>::is_complex)
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        const double x = (m_r[b](0, p) / m_blocks[b].volume(p)).imag();
+        s += x * x;
+      });
+  }
+
   /// s += (R_rho / V)^2 over block b's cells, in cell order (residual_norm's term).
   void add_density_residual_sum2(std::size_t b, double& s) const {
     each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
@@ -726,7 +770,8 @@ class euler_solver {
   /// Whether every new state Q + dQ of block b passes check_state.
   bool states_ok(std::size_t b) const {
     bool ok = true;
-    each_cell(b, [&](std::ptrdiff_t p, int, int, int) { ok = ok && state_ok(m_q[b].get(p) + m_dq[b].get(p)); });
+    const auto& d = dq(b);
+    each_cell(b, [&](std::ptrdiff_t p, int, int, int) { ok = ok && state_ok(m_q[b].get(p) + d.get(p)); });
     return ok;
   }
 
@@ -736,12 +781,13 @@ class euler_solver {
     agree_on_divergence([&] {
       for (const std::size_t b : m_local)  // the first failing block and cell throw, as a serial check
         if (!ok[b])
-          each_cell(b, [&](std::ptrdiff_t p, int i, int j, int k) { check_state(m_q[b].get(p) + m_dq[b].get(p), int(b), i, j, k); });
+          each_cell(b, [&](std::ptrdiff_t p, int i, int j, int k) { check_state(m_q[b].get(p) + dq(b).get(p), int(b), i, j, k); });
     });
     for_blocks([&](std::size_t b) {
+      const auto& d = dq(b);
       each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
         for (std::size_t v = 0; v < N; ++v)
-          simd_store(m_q[b].data(v) + p, simd_load<T>(m_q[b].data(v) + p) + simd_load<T>(m_dq[b].data(v) + p));
+          simd_store(m_q[b].data(v) + p, simd_load<T>(m_q[b].data(v) + p) + simd_load<T>(d.data(v) + p));
       });
     });
   }
@@ -804,7 +850,12 @@ class euler_solver {
     }
   }
 
-  void throw_divergence_anywhere() const {
+  /// The first cell (in block and cell order) whose R is not finite, thrown (agreed over
+  /// the ranks). R is recomputed first when the sweeps wrote dQ over it: Q, W and the
+  /// halos are those the iteration's R came from, so it is the same R, bit for bit.
+  void throw_divergence_anywhere() {
+    if (!m_keep_r) for_blocks([&](std::size_t b) { block_residual(b); });
+    m_r_is_residual = true;
     agree_on_divergence([&] {
       for (const std::size_t b : m_local)
         each_cell(b, [&](std::ptrdiff_t p, int i, int j, int k) {
@@ -839,7 +890,11 @@ class euler_solver {
   ideal_gas m_gas;
   bc_context<Dim, Real> m_ctx;
   viscous_state<Dim, Real> m_viscous;  ///< none unless set_viscous
-  std::vector<field_type> m_q, m_w, m_r, m_dq;
+  std::vector<field_type> m_q, m_w, m_r;
+  std::vector<field_type> m_dq;  ///< empty unless keep_residual: dQ is written over R
+  bool m_keep_r = false;
+  bool m_r_is_residual = false;  ///< m_r holds R (for r(b), residual_max())
+  std::optional<double> m_res_imag;  ///< residual_norm_imag() of the last iterate()
   std::vector<field_type> m_qn, m_qnm1;  ///< Q^n, Q^{n-1} of the physical time steps
   int m_steps = 0;
   double m_time = 0.0;
