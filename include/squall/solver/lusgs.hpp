@@ -61,7 +61,9 @@ template <int Dim, class T>
 
 /// \brief Solve (D + L) D^-1 (D + U) dq = rhs (negate_rhs: = -rhs, the steady
 /// iteration's -R without a pass negating R and one restoring it) on one block; diag
-/// holds D per padded cell; the off-diagonal terms are scaled by offdiag_scale (phi^i =
+/// holds D per padded cell, or computes it: diag(std::type_identity<T>{}, p) gives D of
+/// lanes_v<T> cells from padded index p (the steady solver's, from the face radii, so
+/// D is not stored: bench/README.md, session 7); the off-diagonal terms are scaled by offdiag_scale (phi^i =
 /// 1/(1+phi) in Eq. 2). Only the interior of dq is written (each cell by the forward
 /// sweep before any cell reads it); its halos are never read. rhs and dq may be the same
 /// field (the steady solver writes dQ over R): the forward sweep reads a cell's rhs only
@@ -71,14 +73,15 @@ template <int Dim, class T>
 /// By i-lines: a line's terms from the neighbouring lines along j and k (final already)
 /// and F(q) of its i-neighbours go in batches along i (core/simd_access.hpp); only the
 /// recursion along i itself, dq_i from dq_{i-1}, is lane by lane.
-template <int Dim, class Real>
+template <int Dim, class Real, class Diag>
 void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
                   const cell_field<Real, n_vars<Dim>>& q, const std::array<std::vector<Real>, Dim>& lam,
-                  const std::vector<Real>& diag, const cell_field<Real, n_vars<Dim>>& rhs,
+                  const Diag& diag, const cell_field<Real, n_vars<Dim>>& rhs,
                   cell_field<Real, n_vars<Dim>>& dq, double offdiag_scale = 1.0,
                   std::type_identity_t<const std::array<std::vector<Real>, Dim>*> sdot = nullptr,
                   bool negate_rhs = false) {
   constexpr std::size_t N = n_vars<Dim>;
+  constexpr bool diag_fn = !std::is_same_v<Diag, std::vector<Real>>;
   const int ni = B.n(0), nj = B.n(1), nk = Dim == 3 ? B.n(2) : 1;
   const int nn[3] = {ni, nj, nk};
   const Real half(0.5 * offdiag_scale);  // phi^i / 2 in the unsteady form (Eq. 2)
@@ -95,10 +98,11 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // (upper) sweep with the upper neighbours, acc = sum 1/2 (dF_nb(S) - lam dq_nb),
   // dq -= acc / D. Face of the lower neighbour: the cell's own; of the upper: the neighbour's.
   const auto line = [&](int j, int k, bool forward) {
-    thread_local std::vector<Real> buf;  // the line's acc and F(q_nb).S along i
-    buf.resize(2 * N * std::size_t(ni));
+    thread_local std::vector<Real> buf;  // the line's acc, F(q_nb).S and D along i
+    buf.resize((2 * N + 1) * std::size_t(ni));
     Real* acc_b = buf.data();
     Real* f0_b = buf.data() + N * std::size_t(ni);
+    Real* d_b = buf.data() + 2 * N * std::size_t(ni);
     const std::ptrdiff_t p0 = B.idx(0, j, k);
     const int id[3] = {0, j, k};
     const std::ptrdiff_t sg = forward ? -1 : 1;
@@ -131,6 +135,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
         simd_store(acc_b + v * ni + i, acc[v]);
         simd_store(f0_b + v * ni + i, f0[v]);
       }
+      if constexpr (diag_fn) simd_store(d_b + i, diag(t, p));
     });
     const std::type_identity<Real> t;
     const auto cell = [&](int i, bool has_nb) {
@@ -146,7 +151,10 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
           acc[v] += half * (forward ? (fn[v] - f0_b[v * ni + i]) + lm * dqn[v]
                                     : (fn[v] - f0_b[v * ni + i]) - lm * dqn[v]);
       }
-      const Real inv = Real(1.0) / diag[p];
+      Real dp;
+      if constexpr (diag_fn) dp = d_b[i];
+      else dp = diag[std::size_t(p)];
+      const Real inv = Real(1.0) / dp;
       if (forward)
         for (std::size_t v = 0; v < N; ++v) dq(v, p) = acc[v] * inv;
       else

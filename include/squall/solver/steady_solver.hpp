@@ -72,7 +72,6 @@ class euler_solver {
       m_q[b] = field_type(np);
       m_w[b] = field_type(np);
       m_r[b] = field_type(np);
-      m_diag[b].assign(np, Real(1.0));
     }
     m_ctx.gas = &m_gas;
     m_ctx.w_inf = m_fs.primitive(m_gas);
@@ -176,7 +175,6 @@ class euler_solver {
         m_w[b] = field_type(np);
         m_r[b] = field_type(np);
         if (m_keep_r) m_dq[b] = field_type(np);
-        m_diag[b].assign(np, Real(1.0));
       }
     m_comm.reset();
     m_owner.clear();
@@ -327,14 +325,16 @@ class euler_solver {
       add_density_residual_sum2(b, s[b]);
       if constexpr (scalar_traits<Real>::is_complex) add_imag_density_residual_sum2(b, s_im[b]);
       const auto& B = m_blocks[b];
-      each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
+      const auto& lam = m_lam[b];
+      // D from the face radii where the sweeps need it, not stored (bench/README.md, session 7)
+      const auto diag = [&]<class T>(std::type_identity<T>, std::ptrdiff_t p) {
         T sum(0.0);
         for (int d = 0; d < Dim; ++d)
-          sum += simd_load<T>(m_lam[b][d].data() + p) + simd_load<T>(m_lam[b][d].data() + p + B.stride(d));
+          sum += simd_load<T>(lam[d].data() + p) + simd_load<T>(lam[d].data() + p + B.stride(d));
         // V/dt = (1/2) sum lambda / CFL  (local time step dt = CFL V / (sum lambda / 2))
-        simd_store(m_diag[b].data() + p, T(0.5) * sum * T(1.0 / cfl + m_set.omega));
-      });
-      lusgs_sweeps<Dim>(m_gas, B, m_q[b], m_lam[b], m_diag[b], m_r[b], dq(b), 1.0, nullptr, true);  // dq from -R
+        return T(0.5) * sum * T(1.0 / cfl + m_set.omega);
+      };
+      lusgs_sweeps<Dim>(m_gas, B, m_q[b], lam, diag, m_r[b], dq(b), 1.0, nullptr, true);  // dq from -R
       ok[b] = states_ok(b);
     });
     m_r_is_residual = m_keep_r;
@@ -395,6 +395,7 @@ class euler_solver {
       block_residual(b);
       const auto& B = m_blocks[b];
       const auto* sd = rates(b);
+      if (m_diag[b].size() != B.n_padded()) m_diag[b].assign(B.n_padded(), Real(1.0));  // unsteady runs only
       each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
         Real sum(0.0);
         for (int d = 0; d < Dim; ++d) sum += m_lam[b][d][p] + m_lam[b][d][p + B.stride(d)];
