@@ -18,11 +18,16 @@
 // cfl (50), cfl0 (1), ramp (50), omega (1), efix (0.1), eps (1e-3, van Albada's), alpha
 // (2 deg), mach (0.9), w0 (401), w1 (440), d0 (900), d1 (1150); grid: tipcap (tip
 // closure fraction, 0.03), far (farfield radius, 6 MAC), ms (max_stretch, 1.45), nup (16),
-// nwake (10), nchord (32), ntheta (16), nouter (14).
+// nwake (10), nchord (32), ntheta (16), nouter (14); Newton-Krylov (steady_method
+// newton_krylov, newton_krylov.hpp): nk (0: LU-SGS only, 1: Newton-Krylov), nkstart (LU-SGS
+// iterations first, 200), m (15), cycles (2), ltol (0.05), cflmax (1e5), ser (1), fd (1e-7),
+// maxchange (0.2), stop (residual drop at which to stop, 0: none); a Newton step's line
+// carries its CPU time, CFL, Krylov steps and linear residual.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -128,6 +133,17 @@ int main(int argc, char** argv) {
   st.cfl_start = a["cfl0"];
   st.cfl_ramp_iterations = int(a["ramp"]);
   st.omega = a["omega"];
+  if (a.count("nk") && a["nk"] != 0.0) st.method = steady_method::newton_krylov;
+  const std::map<std::string, int*> nki{{"nkstart", &st.nk.lusgs_iterations}, {"m", &st.nk.krylov_dim},
+                                        {"cycles", &st.nk.max_cycles}};
+  for (const auto& [k, x] : nki)
+    if (a.count(k)) *x = int(a[k]);
+  const std::map<std::string, double*> nkd{{"ltol", &st.nk.linear_tol}, {"cflmax", &st.nk.cfl_max},
+                                           {"ser", &st.nk.ser_exponent}, {"fd", &st.nk.fd_step},
+                                           {"maxchange", &st.nk.max_change}};
+  for (const auto& [k, x] : nkd)
+    if (a.count(k)) *x = a[k];
+  const double stop = a.count("stop") ? a["stop"] : 0.0;
   euler_solver<3> s(g.blocks, g.patches, freestream<double, 3>{a["mach"], a["alpha"] * M_PI / 180.0}, d, st);
   std::printf("grid: %zu cells, %zu blocks\n", s.n_cells(), s.blocks().size());
   const auto rv = sst_reference_values();
@@ -138,9 +154,13 @@ int main(int argc, char** argv) {
   for (std::size_t b = 0; b < rv2.size(); ++b) rv2[b].assign(s.blocks()[b].n_padded(), 0.0), r2[b] = q0[b] = dq[b] = rv2[b];
   std::FILE* f = std::fopen("hist.csv", "w");
   if (!f) return 2;
-  std::fprintf(f, "iteration,residual,CL\n");
+  std::fprintf(f, "iteration,residual,CL,cpu_s\n");
+  const std::clock_t c0 = std::clock();
+  int last = n;
   for (int it = 1; it <= n; ++it) {
+    const bool newton = st.method == steady_method::newton_krylov && s.iteration() >= st.nk.lusgs_iterations;
     res[std::size_t(it)] = s.iterate();
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     for (std::size_t b = 0; b < rv2.size(); ++b)
       s.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
         const auto u = std::size_t(p);
@@ -150,7 +170,23 @@ int main(int argc, char** argv) {
         if (it == d1) dq[b][u] = (s.q(b)(0, p) - q0[b][u]) * (s.q(b)(0, p) - q0[b][u]) * v;
       });
     cl[std::size_t(it)] = s.forces(ref, false).CL;
-    std::fprintf(f, "%d,%.6e,%.6f\n", it, res[std::size_t(it)], cl[std::size_t(it)]);
+    std::fprintf(f, "%d,%.6e,%.6f,%.2f\n", it, res[std::size_t(it)], cl[std::size_t(it)], cpu);
+    const double dr = std::log10(res[1] / res[std::size_t(it)]);
+    if (newton)
+      std::printf("newton %d: drop %.3f, CL %.6f, cpu %.1f s, CFL %.3g, Krylov %d (linear residual %.2e), update x %.3f\n",
+                  it, dr, cl[std::size_t(it)], cpu, s.newton_cfl(), s.last_krylov().iterations,
+                  s.last_krylov().residual, s.newton_relaxation());
+    else if (it % 100 == 0)
+      std::printf("iteration %d: drop %.3f, CL %.6f, cpu %.1f s\n", it, dr, cl[std::size_t(it)], cpu);
+    std::fflush(stdout);
+    if (stop > 0.0 && dr >= stop) {
+      last = it;
+      break;
+    }
+  }
+  if (last < n) {
+    std::printf("reached drop %g after %d iterations, CL %.6f\n", stop, last, cl[std::size_t(last)]);
+    return 0;
   }
   std::fclose(f);
   auto drop = [&](int i) { return std::log10(res[1] / res[std::size_t(i)]); };

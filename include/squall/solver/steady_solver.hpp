@@ -3,6 +3,7 @@
 /// \brief Steady Euler solver on structured multiblock grids: halo exchange, boundary
 /// conditions, third-order inviscid residual and LU-SGS with local time stepping.
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "squall/solver/boundary_conditions.hpp"
 #include "squall/solver/forces.hpp"
 #include "squall/solver/lusgs.hpp"
+#include "squall/solver/newton_krylov.hpp"
 #include "squall/solver/residual.hpp"
 #include "squall/solver/viscous.hpp"
 
@@ -37,6 +39,10 @@ struct steady_settings {
   double omega = 1.0;        ///< LU-SGS spectral-radius scaling in D
   double cfl_start = 1.0;    ///< CFL ramped geometrically from this ...
   int cfl_ramp_iterations = 50;  ///< ... to cfl over this many iterations
+  /// lusgs: every iteration one LU-SGS step; newton_krylov: after nk.lusgs_iterations of
+  /// them, every iteration one Newton-Krylov step (newton_krylov.hpp)
+  steady_method method = steady_method::lusgs;
+  newton_krylov_settings nk{};
 };
 
 /// \brief The flow state and operators of a multiblock Euler problem.
@@ -88,6 +94,9 @@ class euler_solver {
   const ideal_gas& gas() const { return m_gas; }
   const freestream<Real, Dim>& free_stream() const { return m_fs; }
   const discretisation& disc() const { return m_disc; }
+  const steady_settings& settings() const { return m_set; }
+  /// \brief New pseudo-time settings (CFL, method, Newton-Krylov keys) from the next iteration on.
+  void set_settings(const steady_settings& s) { m_set = s; }
   field_type& q(std::size_t b) { return m_q[b]; }
   const field_type& q(std::size_t b) const { return m_q[b]; }
   const field_type& w(std::size_t b) const { return m_w[b]; }
@@ -297,6 +306,7 @@ class euler_solver {
   /// \brief One pseudo-time LU-SGS iteration with local time steps; returns the
   /// residual norm before the update. Throws divergence_error on a non-physical state.
   double iterate() {
+    if (m_set.method == steady_method::newton_krylov && m_iter >= m_set.nk.lusgs_iterations) return newton_iterate();
     update_primitive();
     const double cfl = current_cfl();
     std::vector<double> s(m_blocks.size(), 0.0);
@@ -324,6 +334,214 @@ class euler_solver {
     ++m_iter;
     return res;
   }
+
+  // ---- Newton-Krylov steady steps (newton_krylov.hpp) ------------------------------
+  /// \brief A state-sized vector: one field per block, interior cells used (halos unused).
+  using krylov_vector = std::vector<field_type>;
+
+  /// \brief One Newton step of pseudo-transient continuation (newton_krylov.hpp): the
+  /// CFL from SER, (V/dt + dR/dQ) dQ = -R by FGMRES with the LU-SGS preconditioner, Q +=
+  /// dQ scaled to at most nk.max_change in rho and p. Returns the residual norm before the
+  /// update, as iterate(); the state of the last residual evaluation is Q before the
+  /// update, as after iterate() (forces(ref, false) reads it).
+  double newton_iterate() {
+    const auto& nk = m_set.nk;
+    const double res = linearise();
+    if (!std::isfinite(res)) throw_divergence_anywhere();
+    // SER (Mulder & van Leer 1985): the CFL follows the residual's fall, from the LU-SGS CFL
+    m_nk_cfl = m_nk_res > 0.0 && res > 0.0 ? m_nk_cfl * std::pow(m_nk_res / res, nk.ser_exponent) : m_set.cfl;
+    m_nk_cfl = std::clamp(m_nk_cfl, m_set.cfl, std::max(m_set.cfl, nk.cfl_max));
+    m_nk_res = res;
+    set_pseudo_time(m_nk_cfl);
+    krylov_vector b(m_blocks.size());
+    for (const std::size_t bl : m_local) b[bl] = field_type(m_blocks[bl].n_padded());
+    for_blocks([&](std::size_t bl) {
+      each_cell(bl, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) b[bl](v, p) = -m_nk_r0[bl](v, p);
+      });
+    });
+    m_nk_last = solve_linearised(b, m_dq, nk.linear_tol);
+    // back to the base state's primitive variables and residual (what iterate() leaves)
+    restore_base();
+    // the update scaled so that no cell's density or pressure changes by more than max_change
+    std::vector<double> worst(m_blocks.size(), 0.0);
+    for_blocks([&](std::size_t bl) {
+      each_cell(bl, [&](std::ptrdiff_t p, int, int, int) {
+        const auto u = m_q[bl].get(p), du = m_dq[bl].get(p);
+        const double rho = to_double(u[0]), pr = to_double(m_gas.pressure<Dim>(u));
+        const double dp = to_double(m_gas.pressure<Dim>(u + du)) - pr;
+        worst[bl] = std::max({worst[bl], std::fabs(to_double(du[0])) / rho, std::fabs(dp) / pr});
+      });
+    });
+    double w = 0.0;
+    for (const double x : worst) w = std::max(w, x);
+    if (m_comm) w = m_comm->max(w);
+    m_nk_relax = std::isfinite(w) && w > nk.max_change ? nk.max_change / w : 1.0;  // not finite: apply_update throws
+    std::vector<char> ok(m_blocks.size(), 1);
+    for_blocks([&](std::size_t bl) {
+      if (m_nk_relax < 1.0)
+        each_cell(bl, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t v = 0; v < N; ++v) m_dq[bl](v, p) *= Real(m_nk_relax);
+        });
+      ok[bl] = states_ok(bl);
+    });
+    apply_update(ok);
+    ++m_iter;
+    return res;
+  }
+
+  /// \brief The base of the linearised operator at the current Q: R0 = R(Q) with the
+  /// face radii (halos exchanged as residual() does), Q0 and R0 kept. Returns the
+  /// residual norm. Then set_pseudo_time(cfl), then apply_linearised / solve_linearised.
+  double linearise() {
+    update_primitive();
+    std::vector<double> s(m_blocks.size(), 0.0);
+    for_blocks([&](std::size_t b) {
+      block_residual(b);
+      add_density_residual_sum2(b, s[b]);
+    });
+    m_nk_q0 = m_q;
+    m_nk_r0 = m_r;
+    return rms_over_cells(s);
+  }
+
+  /// \brief V/dt_local at `cfl` (dt = CFL V / (sum lambda / 2), as iterate()) and the
+  /// LU-SGS diagonal D = V/dt + (omega/2) sum lambda from the base's face radii.
+  void set_pseudo_time(double cfl) {
+    m_nk_vdt.resize(m_blocks.size());
+    for_blocks([&](std::size_t b) {
+      const auto& B = m_blocks[b];
+      m_nk_vdt[b].assign(B.n_padded(), Real(0.0));
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        Real sum(0.0);
+        for (int d = 0; d < Dim; ++d) sum += m_lam[b][d][p] + m_lam[b][d][p + B.stride(d)];
+        m_nk_vdt[b][p] = Real(0.5 / cfl) * sum;
+        m_diag[b][p] = Real(0.5) * sum * Real(1.0 / cfl + m_set.omega);
+      });
+    });
+  }
+
+  /// \brief out = (V/dt + dR/dQ) z at the base state: dR/dQ z by the one-sided difference
+  /// (R(Q0 + eps z) - R0) / eps of the full residual (halos exchanged inside), eps so that
+  /// the perturbation's RMS is nk.fd_step (1 + RMS |Q0|) (Knoll & Keyes 2004, Sec. 2.2).
+  void apply_linearised(const krylov_vector& z, krylov_vector& out) {
+    const double n = double(n_cells() * N);
+    const double zn = std::sqrt(std::fabs(to_double(krylov_dot(z, z))) / n);
+    if (!(zn > 0.0)) {
+      krylov_scale(out, Real(0.0));
+      return;
+    }
+    if (!(m_nk_qrms > 0.0)) m_nk_qrms = std::sqrt(std::fabs(to_double(krylov_dot(m_nk_q0, m_nk_q0))) / n);
+    const double eps = m_set.nk.fd_step * (1.0 + m_nk_qrms) / zn;
+    for_blocks([&](std::size_t b) {
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) m_q[b](v, p) = m_nk_q0[b](v, p) + Real(eps) * z[b](v, p);
+      });
+    });
+    residual();
+    for_blocks([&](std::size_t b) {
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v)
+          out[b](v, p) = m_nk_vdt[b][p] * z[b](v, p) + (m_r[b](v, p) - m_nk_r0[b](v, p)) / Real(eps);
+        for (std::size_t v = 0; v < N; ++v) m_q[b](v, p) = m_nk_q0[b](v, p);
+      });
+    });
+  }
+
+  /// \brief z = M^-1 v: the LU-SGS sweeps of the first-order implicit operator
+  /// (V/dt + first-order dR/dQ), block by block (halo neighbours contribute nothing).
+  /// The sweeps' flux increments F(q + dq) - F(q) are linear in dq only for dq small
+  /// beside q, and a unit Krylov vector's M^-1 v is not (of the order of Q in small
+  /// cells, or a negative density): so they sweep sigma v, with sigma making the RMS of
+  /// sigma v nk.fd_step (1 + RMS |Q0|), and z = M^-1 (sigma v) / sigma.
+  void precondition_linearised(const krylov_vector& v, krylov_vector& z) {
+    const double n = double(n_cells() * N);
+    const double vn = std::sqrt(std::fabs(to_double(krylov_dot(v, v))) / n);
+    if (!(vn > 0.0)) {
+      krylov_scale(z, Real(0.0));
+      return;
+    }
+    if (!(m_nk_qrms > 0.0)) m_nk_qrms = std::sqrt(std::fabs(to_double(krylov_dot(m_nk_q0, m_nk_q0))) / n);
+    const double sigma = m_set.nk.fd_step * (1.0 + m_nk_qrms) / vn;
+    for_blocks([&](std::size_t b) {
+      auto& sv = m_r[b];  // scratch during a linear solve (restore_base puts R0 back)
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t k = 0; k < N; ++k) sv(k, p) = Real(sigma) * v[b](k, p);
+      });
+      lusgs_sweeps<Dim>(m_gas, m_blocks[b], m_nk_q0[b], m_lam[b], m_diag[b], sv, z[b], 1.0, nullptr, false);
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t k = 0; k < N; ++k) z[b](k, p) /= Real(sigma);
+      });
+    });
+  }
+
+  /// \brief x with (V/dt + dR/dQ) x = b to `tol` (relative) by FGMRES(nk.krylov_dim),
+  /// nk.max_cycles cycles, preconditioned by precondition_linearised. After linearise()
+  /// and set_pseudo_time(); leaves Q at Q0 but the primitive variables, R and the face
+  /// radii of the last perturbed evaluation (newton_iterate restores them).
+  krylov_result solve_linearised(const krylov_vector& b, krylov_vector& x, double tol) {
+    m_nk_qrms = 0.0;
+    const krylov_space sp{this};
+    return fgmres<Real>(
+        sp, [&](const krylov_vector& z, krylov_vector& o) { apply_linearised(z, o); },
+        [&](const krylov_vector& v, krylov_vector& z) { precondition_linearised(v, z); }, b, x, m_set.nk.krylov_dim,
+        m_set.nk.max_cycles, tol, m_nk_work);
+  }
+
+  /// \brief Bilinear dot product over every interior cell and variable, summed per block
+  /// and then in block order (the same bits on any thread or rank count).
+  Real krylov_dot(const krylov_vector& x, const krylov_vector& y) const {
+    std::vector<Real> s(m_blocks.size(), Real(0.0));
+    for_blocks([&](std::size_t b) {
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) s[b] += x[b](v, p) * y[b](v, p);
+      });
+    });
+    if (m_comm) share(s, [&](std::size_t b) { return m_owner[b]; });
+    return sum_in_order(s);
+  }
+  void krylov_scale(krylov_vector& x, const Real& a) const {
+    for_blocks([&](std::size_t b) {
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) x[b](v, p) *= a;
+      });
+    });
+  }
+  /// \brief A zero state-sized vector (this rank's blocks allocated).
+  krylov_vector krylov_zero() const {
+    krylov_vector x(m_blocks.size());
+    for (const std::size_t b : m_local) x[b] = field_type(m_blocks[b].n_padded());
+    return x;
+  }
+
+  /// \brief The vector space of fgmres over the state (interior cells of this rank's blocks).
+  struct krylov_space {
+    euler_solver* s;
+    using vector = krylov_vector;
+    vector make() const { return s->krylov_zero(); }
+    Real dot(const vector& x, const vector& y) const { return s->krylov_dot(x, y); }
+    void scale(vector& x, const Real& a) const { s->krylov_scale(x, a); }
+    void axpy(const Real& a, const vector& x, vector& y) const {
+      s->for_blocks([&](std::size_t b) {
+        s->each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t v = 0; v < N; ++v) y[b](v, p) += a * x[b](v, p);
+        });
+      });
+    }
+    void assign(vector& y, const vector& x) const {
+      s->for_blocks([&](std::size_t b) {
+        s->each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t v = 0; v < N; ++v) y[b](v, p) = x[b](v, p);
+        });
+      });
+    }
+  };
+
+  /// \brief What the last Newton step's linear solve reached.
+  const krylov_result& last_krylov() const noexcept { return m_nk_last; }
+  /// \brief The last Newton step's CFL number (SER) and the factor its update was scaled by.
+  double newton_cfl() const noexcept { return m_nk_cfl; }
+  double newton_relaxation() const noexcept { return m_nk_relax; }
 
   /// \brief One physical time step of Eq. 2: Newton-like subiterations of LU-SGS with
   /// three-point backward differencing (phi = 0.5: second order; phi = 0: first order,
@@ -674,6 +892,18 @@ class euler_solver {
       }
   }
 
+  /// Q, the primitive variables, R and the face radii of the base state again after the
+  /// perturbed evaluations of a linear solve.
+  void restore_base() {
+    for_blocks([&](std::size_t b) {
+      each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) m_q[b](v, p) = m_nk_q0[b](v, p);
+      });
+    });
+    update_primitive();
+    m_r = m_nk_r0;
+  }
+
   /// Face rates of block b, or null for a grid at rest with no gust.
   const face_rates<Dim, Real>* rates(std::size_t b) const {
     return (m_moving || m_gust) && b < m_sdot.size() ? &m_sdot[b] : nullptr;
@@ -854,6 +1084,13 @@ class euler_solver {
   std::vector<std::array<std::vector<Real>, Dim>> m_lam;
   std::vector<std::vector<Real>> m_diag;
   int m_iter = 0;
+  // Newton-Krylov state (newton_iterate): base state and residual, V/dt, the FGMRES
+  // vectors, SER's CFL and last residual, what the last step did
+  std::vector<field_type> m_nk_q0, m_nk_r0;
+  std::vector<std::vector<Real>> m_nk_vdt;
+  std::vector<krylov_vector> m_nk_work;
+  double m_nk_cfl = 0.0, m_nk_res = 0.0, m_nk_relax = 1.0, m_nk_qrms = 0.0;
+  krylov_result m_nk_last{};
 };
 
 }  // namespace squall
