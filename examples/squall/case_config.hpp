@@ -17,6 +17,7 @@
 #include "squall/flux/muscl.hpp"
 #include "squall/flux/numerical_flux.hpp"
 #include "squall/solver/boundary.hpp"
+#include "squall/solver/newton_krylov.hpp"
 
 namespace squall::program {
 
@@ -60,6 +61,10 @@ inline constexpr name_table<flux_kind, 3> flux_kind_names{{
 using limiter_kind = squall::limiter_type;
 inline constexpr name_table<limiter_kind, 3> limiter_kind_names{{
     {"none", limiter_kind::none}, {"minmod", limiter_kind::minmod}, {"van-albada", limiter_kind::van_albada}}};
+
+/// \brief [numerics] steady_method (solver/newton_krylov.hpp).
+inline constexpr name_table<squall::steady_method, 2> steady_method_names{
+    {{"lusgs", squall::steady_method::lusgs}, {"newton-krylov", squall::steady_method::newton_krylov}}};
 
 /// \brief [gust] type.
 enum class gust_kind { harmonic, one_minus_cosine, sharp_edged, design, tabulated, none };
@@ -140,6 +145,8 @@ struct numerics_config {
   double cfl = 10.0;
   int iterations = 2000;
   double residual_drop = 8.0;  ///< orders of magnitude
+  squall::steady_method steady_method = squall::steady_method::lusgs;
+  squall::newton_krylov_settings newton{};  ///< newton_start, krylov_dim, krylov_cycles, linear_tol, cfl_max
 };
 
 /// \brief [unsteady].

@@ -432,7 +432,8 @@ class case_reader {
   }
 
   void read_numerics(const table_ctx& c) {
-    check_keys(c, {"flux", "low_mach_fix", "order", "limiter", "cfl", "iterations", "residual_drop"});
+    check_keys(c, {"flux", "low_mach_fix", "order", "limiter", "cfl", "iterations", "residual_drop", "steady_method",
+                   "newton_start", "krylov_dim", "krylov_cycles", "linear_tol", "cfl_max"});
     auto& n = m_cfg.numerics;
     read_enum(c, "flux", n.flux, flux_kind_names);
     read_bool(c, "low_mach_fix", n.low_mach_fix);
@@ -441,6 +442,17 @@ class case_reader {
     read_real(c, "cfl", n.cfl, positive, "a CFL number > 0");
     read_int(c, "iterations", n.iterations, [](int v) { return v >= 1; }, "an iteration count >= 1");
     read_real(c, "residual_drop", n.residual_drop, positive, "orders of magnitude > 0");
+    read_enum(c, "steady_method", n.steady_method, steady_method_names);
+    auto& nk = n.newton;
+    read_int(c, "newton_start", nk.lusgs_iterations, [](int v) { return v >= 0; },
+             "an iteration count >= 0 (LU-SGS iterations before the first Newton step)");
+    read_int(c, "krylov_dim", nk.krylov_dim, [](int v) { return v >= 1 && v <= 200; },
+             "1 <= krylov_dim <= 200 (Krylov vectors per FGMRES cycle)");
+    read_int(c, "krylov_cycles", nk.max_cycles, [](int v) { return v >= 1 && v <= 100; },
+             "1 <= krylov_cycles <= 100 (FGMRES cycles per Newton step)");
+    read_real(c, "linear_tol", nk.linear_tol, [](double v) { return v > 0.0 && v < 1.0; },
+              "0 < linear_tol < 1 (relative linear residual of a Newton step)");
+    read_real(c, "cfl_max", nk.cfl_max, positive, "a CFL number > 0 (the Newton steps' largest)");
   }
 
   void read_unsteady(const table_ctx& c) {

@@ -65,6 +65,8 @@ euler_solver<Dim, Real> make_solver(const case_config& cfg, generated_grid<Dim> 
                                     sensitivity_input wrt = sensitivity_input::alpha) {
   steady_settings st;
   st.cfl = cfg.numerics.cfl;
+  st.method = cfg.numerics.steady_method;
+  st.nk = cfg.numerics.newton;
   case_scalars<Real> in;
   in.alpha = Real(cfg.flow.alpha_deg * M_PI / 180.0);
   in.mach = Real(cfg.flow.mach);

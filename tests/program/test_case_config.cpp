@@ -137,6 +137,12 @@ limiter = "minmod"
 cfl = 4.5
 iterations = 300
 residual_drop = 5
+steady_method = "newton-krylov"
+newton_start = 150
+krylov_dim = 20
+krylov_cycles = 3
+linear_tol = 0.01
+cfl_max = 500
 
 [unsteady]
 dt = 0.01
@@ -196,6 +202,12 @@ analysis = "unsteady"
   CHECK(c.numerics.cfl == 4.5);
   CHECK(c.numerics.iterations == 300);
   CHECK(c.numerics.residual_drop == 5.0);
+  CHECK(c.numerics.steady_method == squall::steady_method::newton_krylov);
+  CHECK(c.numerics.newton.lusgs_iterations == 150);
+  CHECK(c.numerics.newton.krylov_dim == 20);
+  CHECK(c.numerics.newton.max_cycles == 3);
+  CHECK(c.numerics.newton.linear_tol == 0.01);
+  CHECK(c.numerics.newton.cfl_max == 500.0);
   CHECK(c.unsteady.dt == 0.01);
   CHECK(c.unsteady.steps == 77);
   CHECK(c.unsteady.subiterations == 5);
@@ -214,7 +226,7 @@ analysis = "unsteady"
   CHECK(c.run.analysis == analysis_kind::unsteady);
   CHECK(c.warnings.empty());
   CHECK(c.key_lines.at("flow.mach") == 23);
-  CHECK(c.key_lines.at("dynamics.damping") == 57);
+  CHECK(c.key_lines.at("dynamics.damping") == 63);
   CHECK(c.text == text);
 }
 
@@ -342,6 +354,15 @@ TEST_CASE("case_config: rejections name file, line, key and what was expected") 
       {"cfl", g + "[numerics]\ncfl = 0\n", "case.toml:4: [numerics] cfl = 0: expected a CFL number > 0"},
       {"iterations", g + "[numerics]\niterations = 0\n", "case.toml:4: [numerics] iterations = 0: expected*"},
       {"residual_drop", g + "[numerics]\nresidual_drop = 0.0\n", "case.toml:4: [numerics] residual_drop = 0.0: expected*"},
+      {"steady_method", g + "[numerics]\nsteady_method = \"newton_krylov\"\n",
+       "case.toml:4: [numerics] steady_method = \"newton_krylov\": expected \"lusgs\" or \"newton-krylov\""},
+      {"newton_start", g + "[numerics]\nnewton_start = -1\n",
+       "case.toml:4: [numerics] newton_start = -1: expected an iteration count >= 0*"},
+      {"krylov_dim", g + "[numerics]\nkrylov_dim = 0\n", "case.toml:4: [numerics] krylov_dim = 0: expected 1 <= krylov_dim*"},
+      {"krylov_cycles", g + "[numerics]\nkrylov_cycles = 0\n",
+       "case.toml:4: [numerics] krylov_cycles = 0: expected 1 <= krylov_cycles*"},
+      {"linear_tol", g + "[numerics]\nlinear_tol = 1.0\n", "case.toml:4: [numerics] linear_tol = 1.0: expected 0 < linear_tol < 1*"},
+      {"cfl_max", g + "[numerics]\ncfl_max = -5\n", "case.toml:4: [numerics] cfl_max = -5: expected a CFL number > 0*"},
       {"dt zero", g + "[unsteady]\ndt = 0\n", "case.toml:4: [unsteady] dt = 0: expected a time step > 0*"},
       {"dt negative", g + "[unsteady]\ndt = -0.1\n", "case.toml:4: [unsteady] dt = -0.1: expected a time step > 0*"},
       {"steps", g + "[unsteady]\nsteps = 0\n", "case.toml:4: [unsteady] steps = 0: expected a step count >= 1"},
@@ -393,7 +414,7 @@ TEST_CASE("case_config: rejections name file, line, key and what was expected") 
       {"unknown table", g + "[flows]\nmach = 2\n", "case.toml:3: unknown table [flows] (did you mean flow?)*"},
       {"unknown key", g + "[numerics]\nfluxx = \"roe\"\n",
        "case.toml:4: [numerics] unknown key fluxx (did you mean flux?); expected flux, low_mach_fix, order, limiter, "
-       "cfl, iterations or residual_drop"},
+       "cfl, iterations, residual_drop, steady_method, newton_start, krylov_dim, krylov_cycles, linear_tol or cfl_max"},
       {"key outside tables", "mach = 2\n" + g, "case.toml:1: unknown key mach outside any table*"},
       {"grid not a table", "grid = 3\n", "case.toml:1: grid = 3: expected a table [grid]"},
       {"grid file missing", "[grid]\nmeters_per_unit = 1\n", "case.toml:1: [grid] file is missing*"},

@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "squall/mesh/generators.hpp"
+#include "squall/mesh/sst_grid.hpp"
 #include "squall/solver/steady_solver.hpp"
 
 using namespace squall;
@@ -192,4 +193,53 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
     CHECK(r7 > 5.0 * r8);
     CHECK(e8 < e7);
   }
+}
+
+TEST_CASE("Newton-Krylov converges the M 0.9 SST wing-body steady start 8 orders where LU-SGS crawls, to its CL") {
+  // the subsonic SST grid of the M 0.9 built-in cases, coarsened to 12,096 cells in its 30
+  // blocks (halos exchanged in every residual of every Jacobian product), the cases'
+  // numerics (modified HLLEW, third order, van Albada, CFL 50 ramped from 1 over 50)
+  sst_spec sp = sst_spec::coarse_subsonic();
+  sp.n_chord = 8;
+  sp.n_theta = 6;
+  sp.n_upstream = 6;
+  sp.n_wake = 4;
+  sp.n_span_outer = 4;
+  const auto g = sst_wing_body_grid(sp);
+  const auto rv = sst_reference_values();
+  const reference_values<3> ref{rv.length, rv.area, rv.moment_centre};
+  steady_settings st;
+  st.cfl = 50.0;
+  st.nk.krylov_dim = 30;
+  st.nk.cfl_max = 1000.0;
+  auto run = [&](steady_settings set, int max_it, double& drop) {
+    euler_solver<3> s(g.blocks, g.patches, freestream<double, 3>{0.9, 2.0 * M_PI / 180.0}, discretisation{}, set);
+    double r0 = 0.0;
+    int it = 0;
+    for (it = 1; it <= max_it; ++it) {
+      const double r = s.iterate();
+      if (it == 1) r0 = r;
+      drop = std::log10(r0 / r);
+      if (drop >= 8.0) break;
+    }
+    MESSAGE(int(set.method) << ": " << std::min(it, max_it) << " iterations, drop " << drop << ", CL "
+                            << s.forces(ref, true).CL);
+    return std::pair{std::min(it, max_it), s.forces(ref, true).CL};
+  };
+  REQUIRE(euler_solver<3>(g.blocks, g.patches, freestream<double, 3>{0.9, 0.0}, discretisation{}, st).n_cells() == 12096);
+  double d_lusgs = 0.0, d_nk = 0.0, d_long = 0.0;
+  // LU-SGS alone, 1500 iterations (as many residual evaluations as the Newton run
+  // below uses): 4.9 orders
+  run(st, 1500, d_lusgs);
+  st.method = steady_method::newton_krylov;
+  const auto [n_nk, cl_nk] = run(st, 200 + 40, d_nk);  // 200 LU-SGS, then Newton steps of <= 60 products
+  CHECK(d_nk >= 8.0);
+  CHECK(n_nk - 200 <= 30);  // 22 Newton steps measured
+  CHECK(d_lusgs < 5.5);
+  // LU-SGS run on to the same 8 orders (3000 iterations): the same steady CL
+  st.method = steady_method::lusgs;
+  const auto [n_long, cl_long] = run(st, 4000, d_long);
+  CHECK(d_long >= 8.0);
+  CHECK(n_long > 2500);
+  CHECK(std::fabs(cl_nk - cl_long) < 1e-6 * std::fabs(cl_long));
 }
