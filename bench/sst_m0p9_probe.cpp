@@ -18,11 +18,12 @@
 // cfl (50), cfl0 (1), ramp (50), omega (1), efix (0.1), eps (1e-3, van Albada's), alpha
 // (2 deg), mach (0.9), w0 (401), w1 (440), d0 (900), d1 (1150); grid: tipcap (tip
 // closure fraction, 0.03), far (farfield radius, 6 MAC), ms (max_stretch, 1.45), nup (16),
-// nwake (10), nchord (32), ntheta (16), nouter (14); Newton-Krylov (steady_method
-// newton_krylov, newton_krylov.hpp): nk (0: LU-SGS only, 1: Newton-Krylov), nkstart (LU-SGS
-// iterations first, 200), m (15), cycles (2), ltol (0.05), cflmax (1e5), ser (1), fd (1e-7),
-// maxchange (0.2), stop (residual drop at which to stop, 0: none); a Newton step's line
-// carries its CPU time, CFL, Krylov steps and linear residual.
+// nwake (10), nchord (32), ntheta (16), nouter (14), supersonic (0: the subsonic grid; 1: the
+// M 2 grid of the M 2.0 cases, then pass mach=2); Newton-Krylov (steady_method newton_krylov,
+// newton_krylov.hpp): nk (0: LU-SGS only, 1: Newton-Krylov), nkstart (LU-SGS iterations first,
+// 200), m (30), cycles (2), ltol (0.05), cflmax (1000), ser (1), fd (1e-7), maxchange (0.2),
+// stop (the residual drop that ends the run, 0: none); a Newton step's line gives its CPU
+// time, CFL, Krylov steps and linear residual.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -113,7 +114,8 @@ int main(int argc, char** argv) {
     }
     a[s.substr(0, e)] = std::atof(s.substr(e + 1).c_str());
   }
-  sst_spec sp = sst_spec::coarse_subsonic();
+  // supersonic=1: the M 2 grid of the M 2.0 built-in cases (then pass mach=2)
+  sst_spec sp = a.count("supersonic") && a["supersonic"] != 0.0 ? sst_spec::coarse() : sst_spec::coarse_subsonic();
   const std::map<std::string, int*> counts{{"nup", &sp.n_upstream}, {"nwake", &sp.n_wake}, {"nchord", &sp.n_chord},
                                            {"ntheta", &sp.n_theta}, {"nouter", &sp.n_span_outer}};
   for (const auto& [k, n] : counts)
@@ -185,7 +187,8 @@ int main(int argc, char** argv) {
     }
   }
   if (last < n) {
-    std::printf("reached drop %g after %d iterations, CL %.6f\n", stop, last, cl[std::size_t(last)]);
+    std::printf("reached drop %g after %d iterations, CL %.6f, cpu %.1f s\n", stop, last, cl[std::size_t(last)],
+                double(std::clock() - c0) / CLOCKS_PER_SEC);
     return 0;
   }
   std::fclose(f);

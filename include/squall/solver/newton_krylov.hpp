@@ -13,11 +13,14 @@
 /// flexible variant (Saad, SIAM J. Sci. Comput. 14(2), 1993, Alg. 2.2), which keeps the
 /// preconditioned vectors z_j = M^-1 v_j and is correct for any z_j. The CFL number of
 /// dt_local grows by switched evolution relaxation (Mulder & van Leer, J. Comput. Phys.
-/// 59, 1985): CFL_n = CFL_{n-1} (R_{n-1} / R_n)^ser_exponent, within [cfl, cfl_max].
+/// 59, 1985): CFL_n = CFL_{n-1} (R_{n-1} / R_n)^ser_exponent from the LU-SGS cfl, within
+/// [cfl_start, cfl_max]; a step whose linear solve made no progress at all is an LU-SGS
+/// update instead and divides the CFL by 10.
 ///
 /// Memory: FGMRES(m) keeps 2m + 1 vectors of the state's size (m + 1 Arnoldi vectors, m
-/// preconditioned ones), plus the saved state and residual: for m = 15, 33 fields of N
-/// variables per padded cell, 1.3 kB per cell in 3D double.
+/// preconditioned ones), plus the saved state, its residual, the right-hand side and V/dt:
+/// for m = 30, 64 fields of N variables per padded cell, 2.6 kB per cell in 3D double
+/// (1.4 kB for m = 15).
 
 #include <cmath>
 #include <cstddef>
@@ -34,10 +37,12 @@ enum class steady_method { lusgs, newton_krylov };
 /// newton_krylov).
 struct newton_krylov_settings {
   int lusgs_iterations = 200;  ///< LU-SGS iterations (the CFL ramp within them) before the first Newton step
-  int krylov_dim = 15;         ///< m of FGMRES(m): 2m + 1 state-sized vectors
+  /// m of FGMRES(m): 2m + 1 state-sized vectors. 30 (with 2 cycles): on a 21,120-cell M 0.9
+  /// SST grid 8 orders took 28 s of CPU, with m = 15 and 4 cycles 42 s (bench/README.md)
+  int krylov_dim = 30;
   int max_cycles = 2;          ///< FGMRES restarts + 1 per Newton step
   double linear_tol = 0.05;    ///< relative reduction of the linear residual (inexact Newton forcing term)
-  double cfl_max = 1e5;        ///< SER's upper bound (the lower bound is steady_settings::cfl)
+  double cfl_max = 1000.0;     ///< SER's upper bound (the lower: steady_settings::cfl_start); 300 / 1e4 cost +14 % / 0 there
   double ser_exponent = 1.0;   ///< SER's exponent
   double fd_step = 1e-7;       ///< RMS of the finite-difference perturbation relative to 1 + RMS |Q|
   double max_change = 0.2;     ///< the Newton update is scaled so no cell's rho or p changes by more (relative)

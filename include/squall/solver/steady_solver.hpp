@@ -350,7 +350,7 @@ class euler_solver {
     if (!std::isfinite(res)) throw_divergence_anywhere();
     // SER (Mulder & van Leer 1985): the CFL follows the residual's fall, from the LU-SGS CFL
     m_nk_cfl = m_nk_res > 0.0 && res > 0.0 ? m_nk_cfl * std::pow(m_nk_res / res, nk.ser_exponent) : m_set.cfl;
-    m_nk_cfl = std::clamp(m_nk_cfl, m_set.cfl, std::max(m_set.cfl, nk.cfl_max));
+    m_nk_cfl = std::clamp(m_nk_cfl, std::min(m_set.cfl, m_set.cfl_start), std::max(m_set.cfl, nk.cfl_max));
     m_nk_res = res;
     set_pseudo_time(m_nk_cfl);
     krylov_vector b(m_blocks.size());
@@ -363,6 +363,18 @@ class euler_solver {
     m_nk_last = solve_linearised(b, m_dq, nk.linear_tol);
     // back to the base state's primitive variables and residual (what iterate() leaves)
     restore_base();
+    m_nk_fallback = !(m_nk_last.residual < 0.99);
+    if (m_nk_fallback) {
+      // the Krylov space did not reduce the linear residual at all (measured on the NACA
+      // 0012 M 0.8 O-grid at CFL 1000: the Jacobian products there are not what the steps
+      // need): this step is an LU-SGS iteration at the LU-SGS CFL, and SER goes on from a
+      // tenth of the CFL (down to cfl_start), where the linear solves converge again
+      set_pseudo_time(m_set.cfl);
+      for_blocks([&](std::size_t bl) {
+        lusgs_sweeps<Dim>(m_gas, m_blocks[bl], m_q[bl], m_lam[bl], m_diag[bl], m_r[bl], m_dq[bl], 1.0, nullptr, true);
+      });
+      m_nk_cfl = std::max(std::min(m_set.cfl, m_set.cfl_start), 0.1 * m_nk_cfl);
+    }
     // the update scaled so that no cell's density or pressure changes by more than max_change
     std::vector<double> worst(m_blocks.size(), 0.0);
     for_blocks([&](std::size_t bl) {
@@ -542,6 +554,8 @@ class euler_solver {
   /// \brief The last Newton step's CFL number (SER) and the factor its update was scaled by.
   double newton_cfl() const noexcept { return m_nk_cfl; }
   double newton_relaxation() const noexcept { return m_nk_relax; }
+  /// \brief Whether the last Newton step fell back to an LU-SGS update (no linear progress).
+  bool newton_fallback() const noexcept { return m_nk_fallback; }
 
   /// \brief One physical time step of Eq. 2: Newton-like subiterations of LU-SGS with
   /// three-point backward differencing (phi = 0.5: second order; phi = 0: first order,
@@ -1090,6 +1104,7 @@ class euler_solver {
   std::vector<std::vector<Real>> m_nk_vdt;
   std::vector<krylov_vector> m_nk_work;
   double m_nk_cfl = 0.0, m_nk_res = 0.0, m_nk_relax = 1.0, m_nk_qrms = 0.0;
+  bool m_nk_fallback = false;
   krylov_result m_nk_last{};
 };
 
