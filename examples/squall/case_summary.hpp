@@ -80,6 +80,15 @@ inline void print_case_summary(const case_config& cfg, std::ostream& os) {
   line("cfl", num(cfg.numerics.cfl));
   line("iterations", std::to_string(cfg.numerics.iterations));
   line("residual_drop", num(cfg.numerics.residual_drop));
+  line("steady_method", str(name_of(steady_method_names, cfg.numerics.steady_method)));
+  if (cfg.numerics.steady_method == squall::steady_method::newton_krylov) {
+    const auto& nk = cfg.numerics.newton;
+    line("newton_start", std::to_string(nk.lusgs_iterations));
+    line("krylov_dim", std::to_string(nk.krylov_dim));
+    line("krylov_cycles", std::to_string(nk.max_cycles));
+    line("linear_tol", num(nk.linear_tol));
+    line("cfl_max", num(nk.cfl_max));
+  }
   head("unsteady");
   line("dt", num(cfg.unsteady.dt));
   line("steps", std::to_string(cfg.unsteady.steps));
