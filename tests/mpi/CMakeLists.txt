@@ -10,7 +10,12 @@ target_link_libraries(squall_mpi_test_main PUBLIC doctest::doctest squall::squal
 target_include_directories(squall_mpi_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # squall_mpi_test(NAME SOURCE RANKS n [LABELS ...]): run on n ranks with OMP_NUM_THREADS=1.
+# Under the asan preset LeakSanitizer would report OpenMPI's allocations kept to exit:
+# lsan_openmpi.supp names those libraries, and the slow unwinder gives the allocation
+# stacks through them (the fast one stops at the first frame, in an unloaded component);
+# squall's own allocations stay checked.
 # --allow-run-as-root: CI containers run as root; --oversubscribe: more ranks than free cores.
+set(squall_mpi_env "OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_openmpi.supp:fast_unwind_on_malloc=0")
 function(squall_mpi_test name source)
   cmake_parse_arguments(ST "" "RANKS;TIMEOUT" "LABELS" ${ARGN})
   add_executable(${name} ${source})
@@ -24,7 +29,7 @@ function(squall_mpi_test name source)
     set(labels unit mpi)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${labels}"
-                       ENVIRONMENT "OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_openmpi.supp")
+                       ENVIRONMENT "${squall_mpi_env}")
   if(ST_TIMEOUT)
     set_tests_properties(${name} PROPERTIES TIMEOUT ${ST_TIMEOUT})
   endif()
@@ -38,5 +43,5 @@ if(TARGET squall_program)
            COMMAND ${CMAKE_COMMAND} -DSQUALL=$<TARGET_FILE:squall_program> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/program_ranks_work
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/program_ranks.cmake)
-  set_tests_properties(program_mpi_ranks PROPERTIES LABELS "program;mpi" TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1")
+  set_tests_properties(program_mpi_ranks PROPERTIES LABELS "program;mpi" TIMEOUT 900 ENVIRONMENT "${squall_mpi_env}")
 endif()

@@ -367,6 +367,9 @@ class euler_solver {
   /// update, as after iterate() (forces(ref, false) reads it).
   double newton_iterate() {
     const auto& nk = m_set.nk;
+    // the Krylov solve needs R0, dQ and a stored D apart (the LU-SGS iteration writes dQ
+    // over R and computes D inside its sweeps): the kept layout from the first Newton step
+    if (!m_keep_r) keep_residual(true);
     const double res = linearise();
     if (!std::isfinite(res)) throw_divergence_anywhere();
     // SER (Mulder & van Leer 1985): the CFL follows the residual's fall, from the LU-SGS CFL
@@ -445,6 +448,7 @@ class euler_solver {
     for_blocks([&](std::size_t b) {
       const auto& B = m_blocks[b];
       m_nk_vdt[b].assign(B.n_padded(), Real(0.0));
+      if (m_diag[b].size() != B.n_padded()) m_diag[b].assign(B.n_padded(), Real(1.0));  // not kept by iterate()
       each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
         Real sum(0.0);
         for (int d = 0; d < Dim; ++d) sum += m_lam[b][d][p] + m_lam[b][d][p + B.stride(d)];
