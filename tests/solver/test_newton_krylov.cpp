@@ -176,9 +176,14 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
       s.set_settings(t);
       const Eigen::MatrixXd Af = dense();
       const Eigen::VectorXd xf = Af.partialPivLu().solve(b);
-      const auto r = s.solve_linearised(bk, x, 1e-10);
+      // solved to 1e-8: a product by the one-sided difference carries rounding of about
+      // 1e-16 / fd_step relative (1e-8 at the smallest step here), so a tighter linear
+      // tolerance asks for digits the operator does not have (the asan build's rounding
+      // stopped at 1.6e-10 after 1200 steps for a 1e-10 target); the checks below are on
+      // differences of 1e-6 and more
+      const auto r = s.solve_linearised(bk, x, 1e-8);
       CHECK(r.converged);
-      CHECK(r.residual <= 1e-10);
+      CHECK(r.residual <= 1e-8);
       const Eigen::VectorXd xv = to_eigen(x);
       MESSAGE("fd_step " << fd << ": Krylov steps " << r.iterations << ", dense residual "
                          << (Af * xv - b).norm() / b.norm() << ", error " << (xv - xf).norm() / xf.norm());
