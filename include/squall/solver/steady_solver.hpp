@@ -458,18 +458,26 @@ class euler_solver {
     });
   }
 
+  /// \brief The factor making the RMS of (factor v) nk.fd_step (1 + RMS |Q0|) (Knoll &
+  /// Keyes 2004, Sec. 2.2): the finite-difference step of apply_linearised and the input
+  /// scale of precondition_linearised; 0 for v = 0. RMS |Q0| once per linear solve.
+  double perturbation_scale(const krylov_vector& v) {
+    const double n = double(n_cells() * N);
+    const double vn = std::sqrt(std::fabs(to_double(krylov_dot(v, v))) / n);
+    if (!(vn > 0.0)) return 0.0;
+    if (!(m_nk_qrms > 0.0)) m_nk_qrms = std::sqrt(std::fabs(to_double(krylov_dot(m_nk_q0, m_nk_q0))) / n);
+    return m_set.nk.fd_step * (1.0 + m_nk_qrms) / vn;
+  }
+
   /// \brief out = (V/dt + dR/dQ) z at the base state: dR/dQ z by the one-sided difference
   /// (R(Q0 + eps z) - R0) / eps of the full residual (halos exchanged inside), eps so that
   /// the perturbation's RMS is nk.fd_step (1 + RMS |Q0|) (Knoll & Keyes 2004, Sec. 2.2).
   void apply_linearised(const krylov_vector& z, krylov_vector& out) {
-    const double n = double(n_cells() * N);
-    const double zn = std::sqrt(std::fabs(to_double(krylov_dot(z, z))) / n);
-    if (!(zn > 0.0)) {
+    const double eps = perturbation_scale(z);
+    if (!(eps > 0.0)) {
       krylov_scale(out, Real(0.0));
       return;
     }
-    if (!(m_nk_qrms > 0.0)) m_nk_qrms = std::sqrt(std::fabs(to_double(krylov_dot(m_nk_q0, m_nk_q0))) / n);
-    const double eps = m_set.nk.fd_step * (1.0 + m_nk_qrms) / zn;
     for_blocks([&](std::size_t b) {
       each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
         for (std::size_t v = 0; v < N; ++v) m_q[b](v, p) = m_nk_q0[b](v, p) + Real(eps) * z[b](v, p);
@@ -492,14 +500,11 @@ class euler_solver {
   /// cells, or a negative density): so they sweep sigma v, with sigma making the RMS of
   /// sigma v nk.fd_step (1 + RMS |Q0|), and z = M^-1 (sigma v) / sigma.
   void precondition_linearised(const krylov_vector& v, krylov_vector& z) {
-    const double n = double(n_cells() * N);
-    const double vn = std::sqrt(std::fabs(to_double(krylov_dot(v, v))) / n);
-    if (!(vn > 0.0)) {
+    const double sigma = perturbation_scale(v);
+    if (!(sigma > 0.0)) {
       krylov_scale(z, Real(0.0));
       return;
     }
-    if (!(m_nk_qrms > 0.0)) m_nk_qrms = std::sqrt(std::fabs(to_double(krylov_dot(m_nk_q0, m_nk_q0))) / n);
-    const double sigma = m_set.nk.fd_step * (1.0 + m_nk_qrms) / vn;
     for_blocks([&](std::size_t b) {
       auto& sv = m_r[b];  // scratch during a linear solve (restore_base puts R0 back)
       each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
