@@ -16,8 +16,9 @@
 /// The contract: the reader returns blocks with positive volumes, or throws
 /// squall::input_error (cgns_error is one) naming the file. Anything else is a defect.
 ///
-/// Speed: an HDF5 container costs some 90 ms per input to write and read (four
-/// open/close cycles of libhdf5: the write, cgns_dimension, and read_cgns's own two), so
+/// Speed: an HDF5 container cost some 90 ms per input to write and read (four
+/// open/close cycles of libhdf5: the write, cgns_dimension, and read_cgns's own two;
+/// read_cgns now opens the file once, so three), so
 /// libFuzzer reached only a few per second under ASan. Seven inputs in eight are written
 /// as ADF (cgnslib's other container, about 6x cheaper), the eighth (last byte = 7 mod 8)
 /// as HDF5; both are read as the program reads a grid (signature check, cg_open, which

@@ -187,23 +187,43 @@ inline std::string cell_text(const std::array<int, 3>& c, int dim) {
 
 }  // namespace detail::cgns
 
-/// \brief CellDimension (2 or 3) of the first base of a CGNS file.
-inline int cgns_dimension(const std::filesystem::path& path) {
+namespace detail::cgns {
+
+/// \brief The open file of a grid: the signature checked first (cg_open on a file that
+/// is neither HDF5 nor ADF prints to stderr and can take long), then opened for reading.
+inline file open_grid(const std::filesystem::path& path) {
   const std::string name = path.string();
   if (!std::filesystem::exists(path)) throw cgns_error(name, "", "no such file");
   if (!has_cgns_signature(path))
     throw cgns_error(name, "", "not a CGNS file (expected the HDF5 or ADF signature at its start)");
-  detail::cgns::file f(path, CG_MODE_READ);
+  return file(path, CG_MODE_READ);  // guaranteed elision: file is not movable
+}
+
+/// \brief Base 1 of an open file: its name, CellDimension (checked: 2 or 3) and
+/// PhysicalDimension.
+struct base_info {
+  std::string name;
+  int cell_dim = 0, phys_dim = 0;
+};
+inline base_info read_base(int fn, const std::string& name) {
   int nb = 0;
-  detail::cgns::check(cg_nbases(f.fn(), &nb), name, "", "reading the bases");
+  check(cg_nbases(fn, &nb), name, "", "reading the bases");
   if (nb < 1) throw cgns_error(name, "", "the file has no CGNSBase_t (expected one with the grid's zones)");
   char bname[64] = {};
   int cell_dim = 0, phys_dim = 0;
-  detail::cgns::check(cg_base_read(f.fn(), 1, bname, &cell_dim, &phys_dim), name, "base 1", "reading the base");
+  check(cg_base_read(fn, 1, bname, &cell_dim, &phys_dim), name, "base 1", "reading the base");
   if (cell_dim != 2 && cell_dim != 3)
     throw cgns_error(name, std::string("base '") + bname + "'",
                      "CellDimension " + std::to_string(cell_dim) + " (expected 2 or 3)");
-  return cell_dim;
+  return {bname, cell_dim, phys_dim};
+}
+
+}  // namespace detail::cgns
+
+/// \brief CellDimension (2 or 3) of the first base of a CGNS file.
+inline int cgns_dimension(const std::filesystem::path& path) {
+  const detail::cgns::file f = detail::cgns::open_grid(path);
+  return detail::cgns::read_base(f.fn(), path.string()).cell_dim;
 }
 
 /// \brief Read the structured zones of the first base: coordinates (CoordinateX, Y and,
@@ -215,18 +235,16 @@ template <int Dim>
 cgns_grid<Dim> read_cgns(const std::filesystem::path& path) {
   using namespace detail::cgns;
   const std::string name = path.string();
-  const int cell_dim = cgns_dimension(path);
-  if (cell_dim != Dim)
-    throw cgns_error(name, "", "CellDimension " + std::to_string(cell_dim) + ", but a " + std::to_string(Dim) +
-                                   "D grid was expected");
-  file f(path, CG_MODE_READ);
+  const file f = open_grid(path);  // one open: the dimension and the zones from it
   const int fn = f.fn(), B = 1;
-  char bname[64] = {};
-  int cd = 0, phys_dim = 0;
-  check(cg_base_read(fn, B, bname, &cd, &phys_dim), name, "base 1", "reading the base");
-  if (phys_dim < Dim)
+  const base_info base = read_base(fn, name);
+  if (base.cell_dim != Dim)
+    throw cgns_error(name, "", "CellDimension " + std::to_string(base.cell_dim) + ", but a " + std::to_string(Dim) +
+                                   "D grid was expected");
+  const char* bname = base.name.c_str();
+  if (base.phys_dim < Dim)
     throw cgns_error(name, std::string("base '") + bname + "'",
-                     "PhysicalDimension " + std::to_string(phys_dim) + " (expected at least " + std::to_string(Dim) + ")");
+                     "PhysicalDimension " + std::to_string(base.phys_dim) + " (expected at least " + std::to_string(Dim) + ")");
   int nz = 0;
   check(cg_nzones(fn, B, &nz), name, "", "reading the zones");
   if (nz < 1) throw cgns_error(name, std::string("base '") + bname + "'", "no zones (expected structured zones)");
