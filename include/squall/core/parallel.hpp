@@ -9,10 +9,14 @@
 /// Without OpenMP the header compiles to plain loops (no pragma is seen, no warning).
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
+#include <memory>
 #include <numeric>
 #include <span>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -109,6 +113,97 @@ void parallel_for(std::size_t n, F&& f) {
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
   parallel_for_each(std::span<const std::size_t>(order), f);
+}
+
+/// \brief f(t, n) on each thread t = 0 .. n - 1 of one parallel region of at most
+/// max_team threads (n is the team OpenMP gave, which may be smaller), or f(0, 1) when no
+/// parallel loop would thread here (see parallel_available). One region for a whole
+/// kernel, instead of one per loop: a region costs a wake-up of the sleeping threads
+/// (OMP_WAIT_POLICY=passive) and a barrier at its end. An exception thrown by f is
+/// rethrown after every thread returned; of several, the lowest thread's. f must not
+/// wait for another thread that may have thrown (see pipeline_flags::fail).
+template <class F>
+void parallel_team(int max_team, F&& f) {
+#ifdef _OPENMP
+  const int want = std::min(max_team, max_threads());
+  if (want > 1 && parallel_available()) {
+    std::vector<std::exception_ptr> error(static_cast<std::size_t>(want));
+#pragma omp parallel num_threads(want)
+    {
+      const int t = omp_get_thread_num();
+      try {
+        f(t, omp_get_num_threads());
+      } catch (...) {
+        error[std::size_t(t)] = std::current_exception();
+      }
+    }
+    for (const auto& e : error)
+      if (e) std::rethrow_exception(e);
+    return;
+  }
+#else
+  (void)max_team;
+#endif
+  f(0, 1);
+}
+
+/// \brief Part t of n contiguous, nearly equal parts of [0, count): [first, second)
+/// (the first count % n parts one item longer).
+inline std::pair<int, int> even_part(int count, int n, int t) {
+  const int q = count / n, r = count % n;
+  const int lo = t * q + std::min(t, r);
+  return {lo, lo + q + (t < r ? 1 : 0)};
+}
+
+/// \brief One progress counter per thread of a pipelined (wavefront) schedule, each on
+/// its own 64-byte cache line (no false sharing between the threads' writes). Thread t
+/// publishes how many of its steps are done (release); a thread that needs them waits
+/// (acquire) by spinning a while, then yielding the core (the machine may be shared: a
+/// waiter that only spun could keep the thread it waits for off the core).
+class pipeline_flags {
+ public:
+  explicit pipeline_flags(int n) : m_flags(std::make_unique<flag[]>(std::size_t(n))) {}
+
+  /// Steps 1 .. step of thread t are done: their writes are visible to a waiter.
+  void publish(int t, int step) { m_flags[std::size_t(t)].done.store(step, std::memory_order_release); }
+  /// Thread t failed (threw): every waiter goes on (the results are discarded).
+  void fail(int t) { publish(t, fail_step); }
+  /// Wait until thread t has done at least step steps (or failed).
+  void wait(int t, int step) const {
+    const auto& a = m_flags[std::size_t(t)].done;
+    for (int spin = 0; a.load(std::memory_order_acquire) < step; ++spin) {
+      if (spin < 4096) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+      } else {
+        std::this_thread::yield();
+      }
+    }
+  }
+
+ private:
+  static constexpr int fail_step = 1 << 30;
+  struct alignas(64) flag {
+    std::atomic<int> done{0};
+  };
+  std::unique_ptr<flag[]> m_flags;
+};
+
+/// \brief f(first, second) over the parts of [0, count) (even_part) on the threads of
+/// one region when `cells` is worth threads (worth_threads), else f(0, count): for loops
+/// whose iterations are independent (each writes only its own cells), so the result is
+/// the serial one on any thread count.
+template <class F>
+void parallel_parts(int count, std::size_t cells, F&& f) {
+  if (count < 2 || !worth_threads(cells)) {
+    f(0, count);
+    return;
+  }
+  parallel_team(count, [&](int t, int n) {
+    const auto [lo, hi] = even_part(count, n, t);
+    if (lo < hi) f(lo, hi);
+  });
 }
 
 /// \brief Items ordered by decreasing work (ties by index): the schedule of

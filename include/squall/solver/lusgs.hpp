@@ -12,8 +12,8 @@
 /// because its face vectors close. Halo neighbours contribute nothing (dQ = 0 there: their
 /// terms are skipped).
 /// On several threads (not already inside a parallel region, and for a block of at
-/// least min_parallel_cells) a 3D block is swept by
-/// i-lines on hyperplanes j + k = const, with results equal to the serial sweep's.
+/// least min_parallel_cells) a 3D block is swept by the threads in a pipeline over
+/// ranges of j, plane by plane, with results equal to the serial sweep's.
 
 #include <algorithm>
 #include <array>
@@ -165,25 +165,39 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     else
       for (int i = ni - 1; i >= 0; --i) cell(i, i < ni - 1);
   };
-  if (Dim == 3 && worth_threads(B.n_interior())) {
-    // threads inside the block: the i-lines (j, k) by hyperplanes j + k = h, whose lines
-    // depend only on the hyperplanes before (Yoon & Jameson's wavefront, here by lines
-    // for cache locality). Each line computes exactly what the serial sweep does from
-    // the same neighbour values: the same bits on any thread count.
-    for (int h = 0; h <= nj + nk - 2; ++h) {
-      const int k0 = std::max(0, h - (nj - 1)), k1 = std::min(nk - 1, h);
-      parallel_for(std::size_t(k1 - k0 + 1), [&](std::size_t m) {
-        const int k = k0 + int(m);
-        line(h - k, k, true);
-      });
-    }
-    for (int h = nj + nk - 2; h >= 0; --h) {
-      const int k0 = std::max(0, h - (nj - 1)), k1 = std::min(nk - 1, h);
-      parallel_for(std::size_t(k1 - k0 + 1), [&](std::size_t m) {
-        const int k = k0 + int(m);
-        line(h - k, k, false);
-      });
-    }
+  if (Dim == 3 && nj > 1 && worth_threads(B.n_interior())) {
+    // threads inside the block, pipelined (one parallel region, no barrier per plane):
+    // thread t of n owns the lines j0 <= j < j1 of every plane k (even_part of j) and
+    // sweeps them in the serial order. Forward, it starts its part of plane k once thread
+    // t - 1 has finished its part of plane k (line (j0 - 1, k) is read); its lines of
+    // plane k - 1 and of lower j are its own, done before. Backward, mirrored: planes
+    // from nk - 1 down, after thread t + 1's part of the same plane; the last thread
+    // starts it only after its forward sweep, i.e. after every thread's (each waited for
+    // the one before), so no forward line reads a dq the backward sweep changed. Each
+    // line computes exactly what the serial sweep does from the same neighbour values:
+    // the same bits on any thread count. Progress (steps done: planes forward, then nk +
+    // planes backward) is published with release and awaited with acquire
+    // (pipeline_flags, one cache line per thread).
+    const int team = std::min(max_threads(), nj);
+    pipeline_flags done(team);
+    parallel_team(team, [&](int t, int n) {
+      const auto [j0, j1] = even_part(nj, n, t);
+      try {
+        for (int k = 0; k < nk; ++k) {
+          if (t > 0) done.wait(t - 1, k + 1);
+          for (int j = j0; j < j1; ++j) line(j, k, true);
+          done.publish(t, k + 1);
+        }
+        for (int k = nk - 1; k >= 0; --k) {
+          if (t < n - 1) done.wait(t + 1, 2 * nk - k);
+          for (int j = j1 - 1; j >= j0; --j) line(j, k, false);
+          done.publish(t, 2 * nk - k);
+        }
+      } catch (...) {
+        done.fail(t);  // the others must not wait for it
+        throw;
+      }
+    });
     return;
   }
   for (int k = 0; k < nk; ++k)

@@ -7,12 +7,12 @@
 #include <type_traits>
 #include <vector>
 
+#include "squall/core/parallel.hpp"
 #include "squall/core/simd_access.hpp"
 #include "squall/flux/muscl.hpp"
 #include "squall/flux/numerical_flux.hpp"
 #include "squall/gas/ideal_gas.hpp"
 #include "squall/mesh/block.hpp"
-#include "squall/mesh/face_lines.hpp"
 #include "squall/solver/field.hpp"
 
 namespace squall {
@@ -124,47 +124,68 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
                        cell_field<Real, n_vars<Dim>>& r, std::array<std::vector<Real>, Dim>& lam,
                        std::type_identity_t<const face_rates<Dim, Real>*> sdot = nullptr) {
   constexpr std::size_t N = n_vars<Dim>;
-  constexpr int L = int(lanes_v<simd_t<Real>>);
-  for (int d = 0; d < Dim; ++d) {
-    // every face's entry is written below; the rest stay 0 from the first call
+  constexpr int e = Dim - 1;  // the slabs' direction: k (j in 2D)
+  // every face's entry is written below; the rest stay 0 from the first call
+  for (int d = 0; d < Dim; ++d)
     if (lam[d].size() != B.n_padded()) lam[d].assign(B.n_padded(), Real(0.0));
-    const std::ptrdiff_t s = B.stride(d);
-    const int nd = B.n(d);
-    const Real* sd = sdot ? (*sdot)[d].data() : nullptr;
-    for_each_face_row(B, d, L, [&](int j, int k, int i0, int i1) {
-      const std::ptrdiff_t p0 = B.idx(0, j, k);
-      const int id = d == 1 ? j : k;
-      // faces along i: the row's fluxes first (one buffer per thread: rows run on the
-      // threads; every entry is written before it is read)
-      thread_local std::vector<Real> row;
-      if (d == 0) row.resize(N * std::size_t(i1 - i0 + 1));
-      const auto rf = [&](std::size_t v, int i) -> Real* { return row.data() + v * std::size_t(i1 - i0 + 1) + (i - i0); };
-      for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
-        using T = decltype(tag);
-        const std::ptrdiff_t p = p0 + i;
-        state<T, Dim> f;
-        T lm;
-        face_flux_batch<T, Dim>(gas, B, w, d, p, disc, sd, f, lm);
-        simd_store(lam[d].data() + p, lm);
-        if (d == 0) {
-          for (std::size_t v = 0; v < N; ++v) simd_store(rf(v, i), f[v]);
-          return;
+  // the threads by slabs lo <= k < hi of cells (j in 2D), all directions in one parallel
+  // region: a slab's rows along i and j are its own, and of the faces along e it
+  // computes lo .. hi (the faces on both slab boundaries), adding each flux only to its
+  // own cells and writing the radius of face lo .. hi - 1 (the last slab also of face
+  // n_e). So every cell takes the same terms in the same order as in the serial loop
+  // (one slab), and the bits do not depend on the thread count; a boundary face's
+  // flux is computed twice, by the same code from the same states.
+  parallel_parts(B.n(e), B.n_interior(), [&](int lo, int hi) {
+    for (int d = 0; d < Dim; ++d) {
+      const std::ptrdiff_t s = B.stride(d);
+      const int nd = B.n(d);
+      const int own_lo = d == e ? lo : 0, own_hi = d == e ? hi : nd;  // cells of this slab along d
+      const Real* sd = sdot ? (*sdot)[d].data() : nullptr;
+      const int ke = Dim == 3 ? (d == e ? hi + 1 : hi) : 1, k0 = Dim == 3 ? lo : 0;
+      const int je = Dim == 3 ? B.n(1) + (d == 1) : (d == e ? hi + 1 : hi), j0 = Dim == 3 ? 0 : lo;
+      for (int k = k0; k < ke; ++k)
+        for (int j = j0; j < je; ++j) {
+          const int i0 = 0, i1 = B.n(0) + (d == 0);
+          const std::ptrdiff_t p0 = B.idx(0, j, k);
+          const int id = d == 1 ? j : k;
+          const bool own_face = id < own_hi || own_hi == nd;  // its radius is written once
+          // faces along i: the row's fluxes first (one buffer per thread: rows run on the
+          // threads; every entry is written before it is read)
+          thread_local std::vector<Real> row;
+          if (d == 0) row.resize(N * std::size_t(i1 - i0 + 1));
+          const auto rf = [&](std::size_t v, int i) -> Real* {
+            return row.data() + v * std::size_t(i1 - i0 + 1) + (i - i0);
+          };
+          for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
+            using T = decltype(tag);
+            const std::ptrdiff_t p = p0 + i;
+            state<T, Dim> f;
+            T lm;
+            face_flux_batch<T, Dim>(gas, B, w, d, p, disc, sd, f, lm);
+            if (own_face) simd_store(lam[d].data() + p, lm);
+            if (d == 0) {
+              for (std::size_t v = 0; v < N; ++v) simd_store(rf(v, i), f[v]);
+              return;
+            }
+            if (id > own_lo)
+              for (std::size_t v = 0; v < N; ++v)
+                simd_store(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) + f[v]);
+            if (id < own_hi)
+              for (std::size_t v = 0; v < N; ++v)
+                simd_store(r.data(v) + p, simd_load<T>(r.data(v) + p) - f[v]);
+          });
+          if (d != 0) continue;
+          // cells i0 .. i1 - 2 (faces i0 .. i1 - 1 of the row: i1 = n + 1): their first terms
+          for_each_batch<Real>(i0, i1 - 1, [&](auto tag, int i) {
+            using T = decltype(tag);
+            const std::ptrdiff_t p = p0 + i;
+            for (std::size_t v = 0; v < N; ++v)
+              simd_store(r.data(v) + p,
+                         (T(0.0) - simd_load<T>(rf(v, i))) + simd_load<T>(rf(v, i + 1)));
+          });
         }
-        if (id > 0)
-          for (std::size_t v = 0; v < N; ++v) simd_store(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) + f[v]);
-        if (id < nd)
-          for (std::size_t v = 0; v < N; ++v) simd_store(r.data(v) + p, simd_load<T>(r.data(v) + p) - f[v]);
-      });
-      if (d != 0) return;
-      // cells i0 .. i1 - 2 (faces i0 .. i1 - 1 of the row: i1 = n + 1): their first terms
-      for_each_batch<Real>(i0, i1 - 1, [&](auto tag, int i) {
-        using T = decltype(tag);
-        const std::ptrdiff_t p = p0 + i;
-        for (std::size_t v = 0; v < N; ++v)
-          simd_store(r.data(v) + p, (T(0.0) - simd_load<T>(rf(v, i))) + simd_load<T>(rf(v, i + 1)));
-      });
-    });
-  }
+    }
+  });
 }
 
 }  // namespace squall

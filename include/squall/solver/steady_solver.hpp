@@ -4,6 +4,7 @@
 /// conditions, third-order inviscid residual and LU-SGS with local time stepping.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -247,7 +248,7 @@ class euler_solver {
   void update_primitive() {
     m_ctx.gas = &m_gas;  // the solver may have been copied or moved since construction
     for_blocks([&](std::size_t b) {
-      each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
+      each_cell_batch_threads(b, [&]<class T>(T, std::ptrdiff_t p) {
         store_cells(m_w[b], p, m_gas.to_primitive<Dim>(load_cells<T>(m_q[b], p)));
       });
     });
@@ -1035,10 +1036,44 @@ class euler_solver {
 
   /// Whether every new state Q + dQ of block b passes check_state.
   bool states_ok(std::size_t b) const {
-    bool ok = true;
+    std::atomic<bool> ok{true};
     const auto& d = dq(b);
-    each_cell(b, [&](std::ptrdiff_t p, int, int, int) { ok = ok && state_ok(m_q[b].get(p) + d.get(p)); });
-    return ok;
+    each_row_threads(b, [&](int lo, int hi) {  // a slab checks its cells up to its first failure
+      bool part = true;
+      for_rows(b, lo, hi, [&](std::ptrdiff_t p0) {
+        for (int i = 0; i < m_blocks[b].n(0); ++i) part = part && state_ok(m_q[b].get(p0 + i) + d.get(p0 + i));
+      });
+      if (!part) ok.store(false, std::memory_order_relaxed);
+    });
+    return ok.load();
+  }
+
+  /// f(lo, hi) for the slabs lo <= k < hi of block b (j in 2D) on the threads, when the
+  /// block is worth them and no threads run over blocks (parallel_parts), else f(0, n):
+  /// for passes in which each cell writes only its own data, so the threads leave the
+  /// bits alone; the residual and the sweeps thread inside themselves.
+  template <class F>
+  void each_row_threads(std::size_t b, F&& f) const {
+    const auto& B = m_blocks[b];
+    parallel_parts(B.n(Dim - 1), B.n_interior(), f);
+  }
+
+  /// f(padded index of cell (0, j, k)) for the rows along i of slab lo <= k < hi of block b (j in 2D).
+  template <class F>
+  void for_rows(std::size_t b, int lo, int hi, F&& f) const {
+    const auto& B = m_blocks[b];
+    for (int k = Dim == 3 ? lo : 0; k < (Dim == 3 ? hi : 1); ++k)
+      for (int j = Dim == 3 ? 0 : lo; j < (Dim == 3 ? B.n(1) : hi); ++j) f(B.idx(0, j, k));
+  }
+
+  /// each_cell_batch (the same batches) with the slabs on the threads (each_row_threads).
+  template <class F>
+  void each_cell_batch_threads(std::size_t b, F&& f) const {
+    each_row_threads(b, [&](int lo, int hi) {
+      for_rows(b, lo, hi, [&](std::ptrdiff_t p0) {
+        for_each_batch<Real>(0, m_blocks[b].n(0), [&](auto tag, int i) { f(tag, p0 + i); });
+      });
+    });
   }
 
   /// Q += dQ on every block once every new state passed the check (ok[b]: states_ok(b));
@@ -1051,7 +1086,7 @@ class euler_solver {
     });
     for_blocks([&](std::size_t b) {
       const auto& d = dq(b);
-      each_cell_batch(b, [&]<class T>(T, std::ptrdiff_t p) {
+      each_cell_batch_threads(b, [&]<class T>(T, std::ptrdiff_t p) {
         for (std::size_t v = 0; v < N; ++v)
           simd_store(m_q[b].data(v) + p, simd_load<T>(m_q[b].data(v) + p) + simd_load<T>(d.data(v) + p));
       });
@@ -1060,7 +1095,8 @@ class euler_solver {
 
   /// f(b) for every block on the threads (core/parallel.hpp), largest blocks first; with
   /// fewer blocks than threads (or a small grid) the blocks go one after the other and the
-  /// kernels inside (residual by face lines, LU-SGS by hyperplanes) take the threads.
+  /// kernels inside take the threads (the residual and the cell passes by slabs of k,
+  /// LU-SGS pipelined over ranges of j).
   /// Distributed: this rank's blocks only.
   template <class F>
   void for_blocks(F&& f) const {
