@@ -20,4 +20,5 @@ target_compile_definitions(test_viscous_turbulent_plate_slow PRIVATE SQUALL_REFE
 squall_test(test_indicial_m2 test_indicial_m2.cpp)
 squall_test(test_kussner_sears test_kussner_sears.cpp LABELS slow TIMEOUT 3600)
 squall_test(test_threads test_threads.cpp)
+squall_test(test_block_threads test_block_threads.cpp)
 squall_test(test_newton_krylov test_newton_krylov.cpp)
