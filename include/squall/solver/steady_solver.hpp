@@ -4,6 +4,7 @@
 /// conditions, third-order inviscid residual and LU-SGS with local time stepping.
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -265,8 +266,16 @@ class euler_solver {
           for (std::size_t v = 0; v < N; ++v) std::memcpy(&m_w[b](v, l.ghost), src + v * sizeof(Real), sizeof(Real));
         }
       }
-      for (const std::size_t i : m_block_patches[b])
-        apply_bc(m_blocks[b], m_patches[i], m_ctx, m_w[b], rates(b));
+      // the patches of one face in their order, the faces on the threads for a lone
+      // block (serial inside threads over blocks): a patch writes only the ghosts of its
+      // face and reads interior cells, so faces are independent (same bits)
+      const auto& faces = m_block_patch_faces[b];
+      const auto face_patches = [&](std::size_t f) {
+        for (const std::size_t i : faces[f]) apply_bc(m_blocks[b], m_patches[i], m_ctx, m_w[b], rates(b));
+      };
+      if (worth_threads(m_blocks[b].n_interior())) parallel_for(faces.size(), face_patches);
+      else
+        for (std::size_t f = 0; f < faces.size(); ++f) face_patches(f);
     });
   }
 
@@ -1114,6 +1123,14 @@ class euler_solver {
     m_block_patches.assign(nb, {});
     for (std::size_t i = 0; i < m_links.size(); ++i) m_block_links[std::size_t(m_links[i].block)].push_back(i);
     for (std::size_t i = 0; i < m_patches.size(); ++i) m_block_patches[std::size_t(m_patches[i].block)].push_back(i);
+    m_block_patch_faces.assign(nb, {});
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::array<std::vector<std::size_t>, 2 * Dim> by_face;
+      for (const std::size_t i : m_block_patches[b])
+        by_face[std::size_t(2 * m_patches[i].face.dir + m_patches[i].face.side)].push_back(i);
+      for (auto& f : by_face)
+        if (!f.empty()) m_block_patch_faces[b].push_back(std::move(f));
+    }
     m_local.clear();
     for (std::size_t b = 0; b < nb; ++b)
       if (is_local(b)) m_local.push_back(b);
@@ -1178,6 +1195,7 @@ class euler_solver {
   std::vector<bc_patch> m_patches;
   std::vector<halo_link> m_links;
   std::vector<std::vector<std::size_t>> m_block_links, m_block_patches;  ///< indices by block
+  std::vector<std::vector<std::vector<std::size_t>>> m_block_patch_faces;  ///< patches by block and face
   std::vector<std::size_t> m_local;  ///< this rank's blocks (all when serial), in index order
   std::vector<std::size_t> m_order;  ///< positions in m_local by decreasing cell count (thread schedule)
   std::size_t m_local_cells = 0;
