@@ -67,7 +67,7 @@ void halos_multiblock(benchmark::State& st) {
 }  // namespace
 
 // 506,880 cells in 30 blocks; 262,144 cells in 8 blocks (threads over blocks) and in
-// one block (threads inside it: face lines and LU-SGS hyperplanes)
+// one block (threads inside it: slabs of k for the residual and cell passes, the LU-SGS pipeline)
 BENCHMARK(iterate_multiblock<96, 80, 66, 5, 3, 2>)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(iterate_multiblock<64, 64, 64, 2, 2, 2>)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(iterate_multiblock<64, 64, 64, 1, 1, 1>)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);

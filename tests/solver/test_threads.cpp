@@ -118,7 +118,7 @@ TEST_CASE("a 3D multiblock run gives the same bits on 1, 2 and 3 threads") {
 }
 
 TEST_CASE("threads inside blocks give the same bits as one thread") {
-  // fewer blocks than threads: the face loops by lines and LU-SGS by hyperplanes
+  // fewer blocks than threads: the residual and cell passes by slabs, LU-SGS pipelined
   SUBCASE("one block") { check_thread_counts(one_block()); }
   SUBCASE("two blocks") { check_thread_counts(split_block(one_block(), 0, 1, 2)); }
 }

@@ -1,11 +1,14 @@
 #pragma once
 /// \file
-/// \brief Threads over independent work items (the blocks of a multiblock grid) with
-/// OpenMP when the including program is compiled with -fopenmp, serially otherwise.
+/// \brief Threads over independent work items (the blocks of a multiblock grid) and
+/// inside one block (parallel_team, parallel_parts, pipeline_flags: slabs of cells, the
+/// LU-SGS pipeline) with OpenMP when the including program is compiled with -fopenmp,
+/// serially otherwise.
 ///
 /// Results never depend on the thread count: each item writes only its own data, and
 /// the callers sum reductions (residual norms, forces) per item first, then serially in
-/// item order (sum_in_order), so the rounding is the same for 1, 2 or 40 threads.
+/// item order (sum_in_order), so the rounding is the same for 1, 2 or 40 threads. Inside
+/// a block every cell takes its terms in the serial order (residual.hpp, lusgs.hpp).
 /// Without OpenMP the header compiles to plain loops (no pragma is seen, no warning).
 
 #include <algorithm>
