@@ -59,6 +59,19 @@ template <int Dim, class T>
   return f;
 }
 
+namespace detail {
+/// \brief Cache lines to prefetch: `lines` consecutive lines from each of the streams'
+/// starts; issue(m) prefetches the m-th of count (stream m / lines).
+struct prefetch_list {
+  static constexpr std::size_t max_streams = 64;
+  std::array<const char*, max_streams> at{};
+  std::size_t n_streams = 0, lines = 0, count = 0;
+  template <class Real>
+  void add(const Real* x) { at[n_streams++] = reinterpret_cast<const char*>(x); }
+  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, 3); }
+};
+}  // namespace detail
+
 /// \brief Solve (D + L) D^-1 (D + U) dq = rhs (negate_rhs: = -rhs, the steady
 /// iteration's -R without a pass negating R and one restoring it) on one block; diag
 /// holds D per padded cell, or computes it: diag(std::type_identity<T>{}, p) gives D of
@@ -92,6 +105,44 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   };
   const auto rate = [&]<class T>(std::type_identity<T>, int d, std::ptrdiff_t pf) {
     return sdot ? simd_load<T>((*sdot)[d].data() + pf) : T(0.0);
+  };
+  // The operands a line reads from memory not touched by the line before it, for the
+  // line the serial order sweeps next (forward: j + 1, or the next plane's first; backward:
+  // j - 1, or the plane below's last): its own cells' q, dq and rhs, its face vectors and
+  // radii (and D's), q and dq of its k-neighbours; issue(m) prefetches the m-th of
+  // count cache lines. Only a hint: on the hyperplane order of several threads the
+  // next line is another's (no effect on the results).
+  const auto prefetch_next = [&](int j, int k, bool forward) {
+    detail::prefetch_list L;
+    int jn = forward ? j + 1 : j - 1, kn = k;
+    if (jn == nj || jn < 0) {
+      jn = forward ? 0 : nj - 1;
+      kn = forward ? k + 1 : k - 1;
+    }
+    if (kn < 0 || kn >= nk) return L;
+    const std::ptrdiff_t p = B.idx(-1, jn, kn), s = forward ? -1 : 1;  // from the halo cell i = -1
+    for (std::size_t v = 0; v < N; ++v) {
+      L.add(q.data(v) + p);
+      L.add(dq.data(v) + p);
+      if (forward) L.add(rhs.data(v) + p);
+      if (Dim == 3) {
+        L.add(q.data(v) + p + s * B.stride(Dim - 1));
+        L.add(dq.data(v) + p + s * B.stride(Dim - 1));
+      }
+    }
+    for (int d = 0; d < Dim; ++d) {
+      // backward: the upper j-face is the line just swept's own (in cache)
+      const std::ptrdiff_t pd = forward || d == 0 ? p : p + B.stride(d);
+      if (!forward && d == 1) continue;
+      for (int c = 0; c < Dim; ++c) L.add(B.face_component(d, c).data() + pd);
+      L.add(lam[d].data() + pd);
+    }
+    if constexpr (!diag_fn) L.add(diag.data() + p);
+    else  // D's radii of the upper faces
+      for (int d = 1; d < Dim; ++d) L.add(lam[d].data() + p + B.stride(d));
+    L.lines = (std::size_t(ni + 3) * sizeof(Real) + 63) / 64 + 1;
+    L.count = L.n_streams * L.lines;
+    return L;
   };
   // line (j, k): forward (lower) sweep, cell (i,j,k) needs the final dq of its lower
   // neighbours, acc = rhs + sum 1/2 (dF_nb(S) + lam dq_nb), dq = acc / D; backward
@@ -137,16 +188,25 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       }
       if constexpr (diag_fn) simd_store(d_b + i, diag(t, p));
     });
+    // The recursion along i, lane by lane: its chain dq_{i-1} -> F(q_{i-1} + dq_{i-1}).S
+    // (one division) -> acc -> dq_i bounds it, and it touches only what the batched pass
+    // just brought in, so meanwhile the next line's operands are prefetched (without it
+    // the batched pass waits on their loads: bench/README.md, session 8). dq_{i-1} is
+    // carried in registers, not reloaded from the store just made.
+    const auto pf = prefetch_next(j, k, forward);
     const std::type_identity<Real> t;
-    const auto cell = [&](int i, bool has_nb) {
+    std::size_t pi = 0;  // the prefetches issued so far
+    state<Real, Dim> dqn{};
+    for (int n = 0; n < ni; ++n) {
+      for (const std::size_t e = pf.count * std::size_t(n + 1) / std::size_t(ni); pi < e; ++pi) pf.issue(pi);
+      const int i = forward ? n : ni - 1 - n;
       const std::ptrdiff_t p = p0 + i;
       state<Real, Dim> acc;
       for (std::size_t v = 0; v < N; ++v) acc[v] = acc_b[v * ni + i];
-      if (has_nb) {
-        const std::ptrdiff_t nb = p + sg, pf = forward ? p : nb;
-        const auto dqn = dq.get(nb);
-        const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf), rate(t, 0, pf));
-        const Real lm = lam[0][pf];
+      if (n > 0) {
+        const std::ptrdiff_t nb = p + sg, pf0 = forward ? p : nb;
+        const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
+        const Real lm = lam[0][pf0];
         for (std::size_t v = 0; v < N; ++v)
           acc[v] += half * (forward ? (fn[v] - f0_b[v * ni + i]) + lm * dqn[v]
                                     : (fn[v] - f0_b[v * ni + i]) - lm * dqn[v]);
@@ -156,14 +216,11 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       else dp = diag[std::size_t(p)];
       const Real inv = Real(1.0) / dp;
       if (forward)
-        for (std::size_t v = 0; v < N; ++v) dq(v, p) = acc[v] * inv;
+        for (std::size_t v = 0; v < N; ++v) dqn[v] = acc[v] * inv;
       else
-        for (std::size_t v = 0; v < N; ++v) dq(v, p) -= acc[v] * inv;
-    };
-    if (forward)
-      for (int i = 0; i < ni; ++i) cell(i, i > 0);
-    else
-      for (int i = ni - 1; i >= 0; --i) cell(i, i < ni - 1);
+        for (std::size_t v = 0; v < N; ++v) dqn[v] = dq(v, p) - acc[v] * inv;
+      for (std::size_t v = 0; v < N; ++v) dq(v, p) = dqn[v];
+    }
   };
   if (Dim == 3 && worth_threads(B.n_interior())) {
     // threads inside the block: the i-lines (j, k) by hyperplanes j + k = h, whose lines
