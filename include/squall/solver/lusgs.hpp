@@ -59,6 +59,9 @@ template <int Dim, class T>
   return f;
 }
 
+#ifndef SQUALL_PF_LOC
+#define SQUALL_PF_LOC 3
+#endif
 namespace detail {
 /// \brief Cache lines to prefetch: `lines` consecutive lines from each of the streams'
 /// starts; issue(m) prefetches the m-th of count (stream m / lines).
@@ -68,7 +71,7 @@ struct prefetch_list {
   std::size_t n_streams = 0, lines = 0, count = 0;
   template <class Real>
   void add(const Real* x) { at[n_streams++] = reinterpret_cast<const char*>(x); }
-  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, 3); }
+  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, SQUALL_PF_LOC); }
 };
 }  // namespace detail
 
@@ -149,14 +152,21 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // (upper) sweep with the upper neighbours, acc = sum 1/2 (dF_nb(S) - lam dq_nb),
   // dq -= acc / D. Face of the lower neighbour: the cell's own; of the upper: the neighbour's.
   const auto line = [&](int j, int k, bool forward) {
-    thread_local std::vector<Real> buf;  // the line's acc, F(q_nb).S and D along i
-    buf.resize((2 * N + 1) * std::size_t(ni));
-    Real* acc_b = buf.data();
+    // per cell of the line: a, F(q_nb).S of the i-neighbour, h = phi/(2D), h lambda_i
+    thread_local std::vector<Real> buf;
+    buf.resize((2 * N + 2) * std::size_t(ni));
+    Real* a_b = buf.data();
     Real* f0_b = buf.data() + N * std::size_t(ni);
-    Real* d_b = buf.data() + 2 * N * std::size_t(ni);
+    Real* h_b = buf.data() + 2 * N * std::size_t(ni);
+    Real* hl_b = h_b + ni;
     const std::ptrdiff_t p0 = B.idx(0, j, k);
     const int id[3] = {0, j, k};
     const std::ptrdiff_t sg = forward ? -1 : 1;
+    // The batched pass: everything but the i-neighbour's dq, so the recursion below is
+    // dq_i = a + h (+-(F(q_nb + dq_nb).S - F(q_nb).S)) + h lambda_i dq_nb with
+    //   forward:  a = (rhs + sum_{j,k} 1/2 (dF + lambda dq_nb)) / D,
+    //   backward: a = dq_i - (sum_{j,k} 1/2 (dF - lambda dq_nb)) / D,
+    // 1/D taken here in batches (the recursion's chain keeps the flux's one division).
     for_each_batch<Real>(0, ni, [&](auto tag, int i) {
       using T = decltype(tag);
       const std::type_identity<T> t;
@@ -179,47 +189,47 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
         for (std::size_t v = 0; v < N; ++v)
           acc[v] += T(half) * (forward ? df[v] + lm * dqn[v] : df[v] - lm * dqn[v]);
       }
+      T dp;
+      if constexpr (diag_fn) dp = diag(t, p);
+      else dp = simd_load<T>(diag.data() + p);
+      const T inv = T(1.0) / dp;
+      if (forward)
+        for (std::size_t v = 0; v < N; ++v) simd_store(a_b + v * ni + i, acc[v] * inv);
+      else
+        for (std::size_t v = 0; v < N; ++v) simd_store(a_b + v * ni + i, simd_load<T>(dq.data(v) + p) - acc[v] * inv);
       // F(q_nb).S of the i-neighbour (a halo value at the line's first cell: unused)
       const std::ptrdiff_t nb = p + sg, pf = forward ? p : nb;
       const auto f0 = conservative_flux<Dim>(gas, load_cells<T>(q, nb), face(t, 0, pf), rate(t, 0, pf));
-      for (std::size_t v = 0; v < N; ++v) {
-        simd_store(acc_b + v * ni + i, acc[v]);
-        simd_store(f0_b + v * ni + i, f0[v]);
-      }
-      if constexpr (diag_fn) simd_store(d_b + i, diag(t, p));
+      for (std::size_t v = 0; v < N; ++v) simd_store(f0_b + v * ni + i, f0[v]);
+      const T h = T(half) * inv;
+      simd_store(h_b + i, h);
+      simd_store(hl_b + i, h * simd_load<T>(lam[0].data() + pf));
     });
     // The recursion along i, lane by lane: its chain dq_{i-1} -> F(q_{i-1} + dq_{i-1}).S
-    // (one division) -> acc -> dq_i bounds it, and it touches only what the batched pass
-    // just brought in, so meanwhile the next line's operands are prefetched (without it
-    // the batched pass waits on their loads: bench/README.md, session 8). dq_{i-1} is
-    // carried in registers, not reloaded from the store just made.
+    // (one division) -> dq_i bounds it (one fused multiply-add after the flux), and it
+    // touches only what the batched pass just brought in, so meanwhile the next line's
+    // operands are prefetched (without it the batched pass waits on their loads:
+    // bench/README.md, session 8). dq_{i-1} is carried in registers.
     const auto pf = prefetch_next(j, k, forward);
     const std::type_identity<Real> t;
     std::size_t pi = 0;  // the prefetches issued so far
-    state<Real, Dim> dqn{};
-    for (int n = 0; n < ni; ++n) {
-      for (const std::size_t e = pf.count * std::size_t(n + 1) / std::size_t(ni); pi < e; ++pi) pf.issue(pi);
+    // the line's first cell has no i-neighbour: dq = a
+    const int i_first = forward ? 0 : ni - 1;
+    state<Real, Dim> dqn;
+    for (std::size_t v = 0; v < N; ++v) dq(v, p0 + i_first) = dqn[v] = a_b[v * ni + i_first];
+    for (int n = 1; n < ni; ++n) {
+      for (const std::size_t e = pf.count * std::size_t(n) / std::size_t(ni - 1); pi < e; ++pi) pf.issue(pi);
       const int i = forward ? n : ni - 1 - n;
-      const std::ptrdiff_t p = p0 + i;
-      state<Real, Dim> acc;
-      for (std::size_t v = 0; v < N; ++v) acc[v] = acc_b[v * ni + i];
-      if (n > 0) {
-        const std::ptrdiff_t nb = p + sg, pf0 = forward ? p : nb;
-        const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
-        const Real lm = lam[0][pf0];
-        for (std::size_t v = 0; v < N; ++v)
-          acc[v] += half * (forward ? (fn[v] - f0_b[v * ni + i]) + lm * dqn[v]
-                                    : (fn[v] - f0_b[v * ni + i]) - lm * dqn[v]);
+      const std::ptrdiff_t p = p0 + i, nb = p + sg, pf0 = forward ? p : nb;
+      const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
+      const Real h = h_b[i], hl = hl_b[i];
+      for (std::size_t v = 0; v < N; ++v) {
+        // off the chain: a -+ h F(q_nb).S + h lambda dq_nb
+        const Real c = forward ? a_b[v * ni + i] - h * f0_b[v * ni + i] : a_b[v * ni + i] + h * f0_b[v * ni + i];
+        const Real b = c + hl * dqn[v];
+        dqn[v] = forward ? b + h * fn[v] : b - h * fn[v];
+        dq(v, p) = dqn[v];
       }
-      Real dp;
-      if constexpr (diag_fn) dp = d_b[i];
-      else dp = diag[std::size_t(p)];
-      const Real inv = Real(1.0) / dp;
-      if (forward)
-        for (std::size_t v = 0; v < N; ++v) dqn[v] = acc[v] * inv;
-      else
-        for (std::size_t v = 0; v < N; ++v) dqn[v] = dq(v, p) - acc[v] * inv;
-      for (std::size_t v = 0; v < N; ++v) dq(v, p) = dqn[v];
     }
   };
   if (Dim == 3 && worth_threads(B.n_interior())) {
