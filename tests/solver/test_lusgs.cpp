@@ -23,6 +23,24 @@ using namespace squall;
 
 namespace {
 
+/// lusgs.hpp's conservative_flux as it was before session 8 (p from rho E - |m|^2/(2 rho)).
+template <int Dim, class T>
+state<T, Dim> reference_flux(const ideal_gas& gas, const state<T, Dim>& u, const vec<T, Dim>& S, const T& s_dot) {
+  const T inv_rho = T(1.0) / u[0];
+  T ms = u[1] * S[0], m2 = u[1] * u[1];
+  for (int d = 1; d < Dim; ++d) {
+    ms += u[1 + d] * S[d];
+    m2 += u[1 + d] * u[1 + d];
+  }
+  const T p = T(gas.gamma - 1.0) * (u[Dim + 1] - T(0.5) * m2 * inv_rho);
+  const T theta = ms * inv_rho - s_dot;
+  state<T, Dim> f;
+  f[0] = u[0] * theta;
+  for (int d = 0; d < Dim; ++d) f[1 + d] = u[1 + d] * theta + p * S[d];
+  f[Dim + 1] = (u[Dim + 1] + p) * theta + p * s_dot;
+  return f;
+}
+
 /// The sweeps of commit 4d03424 (serial order), kept as the reference.
 template <int Dim, class Real>
 void reference_sweeps(const ideal_gas& gas, const block<Dim, Real>& B, const cell_field<Real, n_vars<Dim>>& q,
@@ -50,7 +68,7 @@ void reference_sweeps(const ideal_gas& gas, const block<Dim, Real>& B, const cel
       const auto qn = q.get(nb), dqn = dq.get(nb);
       const auto S = face(d, pf);
       const Real sd = rate(d, pf);
-      const auto df = conservative_flux<Dim>(gas, qn + dqn, S, sd) - conservative_flux<Dim>(gas, qn, S, sd);
+      const auto df = reference_flux<Dim>(gas, qn + dqn, S, sd) - reference_flux<Dim>(gas, qn, S, sd);
       const Real lm = lam[d][std::size_t(pf)];
       for (std::size_t v = 0; v < N; ++v) acc[v] += half * (forward ? df[v] + lm * dqn[v] : df[v] - lm * dqn[v]);
     }

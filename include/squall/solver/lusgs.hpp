@@ -38,9 +38,11 @@ state<Real, Dim> flux_increment(const ideal_gas& gas, const state<Real, Dim>& q,
 
 /// \brief Physical flux F(u).S - u s_dot from conserved variables in one pass (no
 /// primitive/conservative round trip): theta = m.S / rho - s_dot,
-/// F = (rho theta, m theta + p S, (rho E + p) theta + p s_dot). The sweeps take both
-/// terms of an increment from it, so dq = 0 gives a zero increment exactly. Always
-/// inlined: the sweeps' hot loop (out of line, its batches go through memory).
+/// F = (m.S - rho s_dot, m theta + p S, (rho E + p) theta + p s_dot). The sweeps take both
+/// terms of an increment from it, so dq = 0 gives a zero increment exactly. Written for
+/// a short chain after the one division (the sweeps' i recursion waits on it: each of p
+/// and rho E + p is one FMA after 1/rho, the mass flux none). Always inlined: the sweeps'
+/// hot loop (out of line, its batches go through memory).
 template <int Dim, class T>
 [[gnu::always_inline]] inline state<T, Dim> conservative_flux(const ideal_gas& gas, const state<T, Dim>& u, const vec<T, Dim>& S,
                                 const T& s_dot) {
@@ -50,12 +52,15 @@ template <int Dim, class T>
     ms += u[1 + d] * S[d];
     m2 += u[1 + d] * u[1 + d];
   }
-  const T p = T(gas.gamma - 1.0) * (u[Dim + 1] - T(0.5) * m2 * inv_rho);
+  // p = (gamma - 1)(rho E - |m|^2 / (2 rho)), rho E + p = gamma rho E - (gamma - 1)|m|^2 / (2 rho)
+  const T k = T(0.5 * (gas.gamma - 1.0)) * m2;
+  const T p = T(gas.gamma - 1.0) * u[Dim + 1] - k * inv_rho;
+  const T h = T(gas.gamma) * u[Dim + 1] - k * inv_rho;
   const T theta = ms * inv_rho - s_dot;
   state<T, Dim> f;
-  f[0] = u[0] * theta;
+  f[0] = ms - u[0] * s_dot;
   for (int d = 0; d < Dim; ++d) f[1 + d] = u[1 + d] * theta + p * S[d];
-  f[Dim + 1] = (u[Dim + 1] + p) * theta + p * s_dot;
+  f[Dim + 1] = h * theta + p * s_dot;
   return f;
 }
 
