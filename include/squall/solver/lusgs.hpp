@@ -64,9 +64,6 @@ template <int Dim, class T>
   return f;
 }
 
-#ifndef SQUALL_PF_LOC
-#define SQUALL_PF_LOC 3
-#endif
 namespace detail {
 /// \brief Cache lines to prefetch: `lines` consecutive lines from each of the streams'
 /// starts; issue(m) prefetches the m-th of count (stream m / lines).
@@ -76,7 +73,7 @@ struct prefetch_list {
   std::size_t n_streams = 0, lines = 0, count = 0;
   template <class Real>
   void add(const Real* x) { at[n_streams++] = reinterpret_cast<const char*>(x); }
-  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, SQUALL_PF_LOC); }
+  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, 3); }
 };
 }  // namespace detail
 
@@ -122,7 +119,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // next line is another's (no effect on the results).
   const auto prefetch_next = [&](int j, int k, bool forward) {
     detail::prefetch_list L;
-    int jn = forward ? j + 1 : j - 1, kn = k;
+    int jn = forward ? j + 1 : j - 1, kn = k;  // (two lines ahead: slower, bench/README.md session 8)
     if (jn == nj || jn < 0) {
       jn = forward ? 0 : nj - 1;
       kn = forward ? k + 1 : k - 1;
