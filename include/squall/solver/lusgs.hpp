@@ -129,7 +129,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     for (std::size_t v = 0; v < N; ++v) {
       L.add(q.data(v) + p);
       L.add(dq.data(v) + p);
-      if (forward) L.add(rhs.data(v) + p);
+      if (forward && rhs.data(0) != dq.data(0)) L.add(rhs.data(v) + p);  // (dQ over R: the same lines)
       if (Dim == 3) {
         L.add(q.data(v) + p + s * B.stride(Dim - 1));
         L.add(dq.data(v) + p + s * B.stride(Dim - 1));
