@@ -117,6 +117,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // radii (and D's), q and dq of its k-neighbours; issue(m) prefetches the m-th of
   // count cache lines. Only a hint: on the hyperplane order of several threads the
   // next line is another's (no effect on the results).
+  static_assert(5 * N + 4 * Dim + Dim <= detail::prefetch_list::max_streams);
   const auto prefetch_next = [&](int j, int k, bool forward) {
     detail::prefetch_list L;
     int jn = forward ? j + 1 : j - 1, kn = k;  // (two lines ahead: slower, bench/README.md session 8)
