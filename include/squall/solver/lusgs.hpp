@@ -38,9 +38,11 @@ state<Real, Dim> flux_increment(const ideal_gas& gas, const state<Real, Dim>& q,
 
 /// \brief Physical flux F(u).S - u s_dot from conserved variables in one pass (no
 /// primitive/conservative round trip): theta = m.S / rho - s_dot,
-/// F = (rho theta, m theta + p S, (rho E + p) theta + p s_dot). The sweeps take both
-/// terms of an increment from it, so dq = 0 gives a zero increment exactly. Always
-/// inlined: the sweeps' hot loop (out of line, its batches go through memory).
+/// F = (m.S - rho s_dot, m theta + p S, (rho E + p) theta + p s_dot). The sweeps take both
+/// terms of an increment from it, so dq = 0 gives a zero increment exactly. Written for
+/// a short chain after the one division (the sweeps' i recursion waits on it: each of p
+/// and rho E + p is one FMA after 1/rho, the mass flux none). Always inlined: the sweeps'
+/// hot loop (out of line, its batches go through memory).
 template <int Dim, class T>
 [[gnu::always_inline]] inline state<T, Dim> conservative_flux(const ideal_gas& gas, const state<T, Dim>& u, const vec<T, Dim>& S,
                                 const T& s_dot) {
@@ -50,14 +52,30 @@ template <int Dim, class T>
     ms += u[1 + d] * S[d];
     m2 += u[1 + d] * u[1 + d];
   }
-  const T p = T(gas.gamma - 1.0) * (u[Dim + 1] - T(0.5) * m2 * inv_rho);
+  // p = (gamma - 1)(rho E - |m|^2 / (2 rho)), rho E + p = gamma rho E - (gamma - 1)|m|^2 / (2 rho)
+  const T k = T(0.5 * (gas.gamma - 1.0)) * m2;
+  const T p = T(gas.gamma - 1.0) * u[Dim + 1] - k * inv_rho;
+  const T h = T(gas.gamma) * u[Dim + 1] - k * inv_rho;
   const T theta = ms * inv_rho - s_dot;
   state<T, Dim> f;
-  f[0] = u[0] * theta;
+  f[0] = ms - u[0] * s_dot;
   for (int d = 0; d < Dim; ++d) f[1 + d] = u[1 + d] * theta + p * S[d];
-  f[Dim + 1] = (u[Dim + 1] + p) * theta + p * s_dot;
+  f[Dim + 1] = h * theta + p * s_dot;
   return f;
 }
+
+namespace detail {
+/// \brief Cache lines to prefetch: `lines` consecutive lines from each of the streams'
+/// starts; issue(m) prefetches the m-th of count (stream m / lines).
+struct prefetch_list {
+  static constexpr std::size_t max_streams = 64;
+  std::array<const char*, max_streams> at{};
+  std::size_t n_streams = 0, lines = 0, count = 0;
+  template <class Real>
+  void add(const Real* x) { at[n_streams++] = reinterpret_cast<const char*>(x); }
+  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, 3); }
+};
+}  // namespace detail
 
 /// \brief Solve (D + L) D^-1 (D + U) dq = rhs (negate_rhs: = -rhs, the steady
 /// iteration's -R without a pass negating R and one restoring it) on one block; diag
@@ -93,19 +111,65 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   const auto rate = [&]<class T>(std::type_identity<T>, int d, std::ptrdiff_t pf) {
     return sdot ? simd_load<T>((*sdot)[d].data() + pf) : T(0.0);
   };
+  // The operands a line reads from memory not touched by the line before it, for the
+  // line the serial order sweeps next (forward: j + 1, or the next plane's first; backward:
+  // j - 1, or the plane below's last): its own cells' q, dq and rhs, its face vectors and
+  // radii (and D's), q and dq of its k-neighbours; issue(m) prefetches the m-th of
+  // count cache lines. Only a hint: on the hyperplane order of several threads the
+  // next line is another's (no effect on the results).
+  static_assert(5 * N + 4 * Dim + Dim <= detail::prefetch_list::max_streams);
+  const auto prefetch_next = [&](int j, int k, bool forward) {
+    detail::prefetch_list L;
+    int jn = forward ? j + 1 : j - 1, kn = k;  // (two lines ahead: slower, bench/README.md session 8)
+    if (jn == nj || jn < 0) {
+      jn = forward ? 0 : nj - 1;
+      kn = forward ? k + 1 : k - 1;
+    }
+    if (kn < 0 || kn >= nk) return L;
+    const std::ptrdiff_t p = B.idx(-1, jn, kn), s = forward ? -1 : 1;  // from the halo cell i = -1
+    for (std::size_t v = 0; v < N; ++v) {
+      L.add(q.data(v) + p);
+      L.add(dq.data(v) + p);
+      if (forward && rhs.data(0) != dq.data(0)) L.add(rhs.data(v) + p);  // (dQ over R: the same lines)
+      if (Dim == 3) {
+        L.add(q.data(v) + p + s * B.stride(Dim - 1));
+        L.add(dq.data(v) + p + s * B.stride(Dim - 1));
+      }
+    }
+    for (int d = 0; d < Dim; ++d) {
+      // backward: the upper j-face is the line just swept's own (in cache)
+      const std::ptrdiff_t pd = forward || d == 0 ? p : p + B.stride(d);
+      if (!forward && d == 1) continue;
+      for (int c = 0; c < Dim; ++c) L.add(B.face_component(d, c).data() + pd);
+      L.add(lam[d].data() + pd);
+    }
+    if constexpr (!diag_fn) L.add(diag.data() + p);
+    else  // D's radii of the upper faces
+      for (int d = 1; d < Dim; ++d) L.add(lam[d].data() + p + B.stride(d));
+    L.lines = (std::size_t(ni + 3) * sizeof(Real) + 63) / 64 + 1;
+    L.count = L.n_streams * L.lines;
+    return L;
+  };
   // line (j, k): forward (lower) sweep, cell (i,j,k) needs the final dq of its lower
   // neighbours, acc = rhs + sum 1/2 (dF_nb(S) + lam dq_nb), dq = acc / D; backward
   // (upper) sweep with the upper neighbours, acc = sum 1/2 (dF_nb(S) - lam dq_nb),
   // dq -= acc / D. Face of the lower neighbour: the cell's own; of the upper: the neighbour's.
   const auto line = [&](int j, int k, bool forward) {
-    thread_local std::vector<Real> buf;  // the line's acc, F(q_nb).S and D along i
-    buf.resize((2 * N + 1) * std::size_t(ni));
-    Real* acc_b = buf.data();
+    // per cell of the line: a, F(q_nb).S of the i-neighbour, h = phi/(2D), h lambda_i
+    thread_local std::vector<Real> buf;
+    buf.resize((2 * N + 2) * std::size_t(ni));
+    Real* a_b = buf.data();
     Real* f0_b = buf.data() + N * std::size_t(ni);
-    Real* d_b = buf.data() + 2 * N * std::size_t(ni);
+    Real* h_b = buf.data() + 2 * N * std::size_t(ni);
+    Real* hl_b = h_b + ni;
     const std::ptrdiff_t p0 = B.idx(0, j, k);
     const int id[3] = {0, j, k};
     const std::ptrdiff_t sg = forward ? -1 : 1;
+    // The batched pass: everything but the i-neighbour's dq, so the recursion below is
+    // dq_i = a + h (+-(F(q_nb + dq_nb).S - F(q_nb).S)) + h lambda_i dq_nb with
+    //   forward:  a = (rhs + sum_{j,k} 1/2 (dF + lambda dq_nb)) / D,
+    //   backward: a = dq_i - (sum_{j,k} 1/2 (dF - lambda dq_nb)) / D,
+    // 1/D taken here in batches (the recursion's chain keeps the flux's one division).
     for_each_batch<Real>(0, ni, [&](auto tag, int i) {
       using T = decltype(tag);
       const std::type_identity<T> t;
@@ -128,42 +192,48 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
         for (std::size_t v = 0; v < N; ++v)
           acc[v] += T(half) * (forward ? df[v] + lm * dqn[v] : df[v] - lm * dqn[v]);
       }
+      T dp;
+      if constexpr (diag_fn) dp = diag(t, p);
+      else dp = simd_load<T>(diag.data() + p);
+      const T inv = T(1.0) / dp;
+      if (forward)
+        for (std::size_t v = 0; v < N; ++v) simd_store(a_b + v * ni + i, acc[v] * inv);
+      else
+        for (std::size_t v = 0; v < N; ++v) simd_store(a_b + v * ni + i, simd_load<T>(dq.data(v) + p) - acc[v] * inv);
       // F(q_nb).S of the i-neighbour (a halo value at the line's first cell: unused)
       const std::ptrdiff_t nb = p + sg, pf = forward ? p : nb;
       const auto f0 = conservative_flux<Dim>(gas, load_cells<T>(q, nb), face(t, 0, pf), rate(t, 0, pf));
-      for (std::size_t v = 0; v < N; ++v) {
-        simd_store(acc_b + v * ni + i, acc[v]);
-        simd_store(f0_b + v * ni + i, f0[v]);
-      }
-      if constexpr (diag_fn) simd_store(d_b + i, diag(t, p));
+      for (std::size_t v = 0; v < N; ++v) simd_store(f0_b + v * ni + i, f0[v]);
+      const T h = T(half) * inv;
+      simd_store(h_b + i, h);
+      simd_store(hl_b + i, h * simd_load<T>(lam[0].data() + pf));
     });
+    // The recursion along i, lane by lane: its chain dq_{i-1} -> F(q_{i-1} + dq_{i-1}).S
+    // (one division) -> dq_i bounds it (one fused multiply-add after the flux), and it
+    // touches only what the batched pass just brought in, so meanwhile the next line's
+    // operands are prefetched (without it the batched pass waits on their loads:
+    // bench/README.md, session 8). dq_{i-1} is carried in registers.
+    const auto pf = prefetch_next(j, k, forward);
     const std::type_identity<Real> t;
-    const auto cell = [&](int i, bool has_nb) {
-      const std::ptrdiff_t p = p0 + i;
-      state<Real, Dim> acc;
-      for (std::size_t v = 0; v < N; ++v) acc[v] = acc_b[v * ni + i];
-      if (has_nb) {
-        const std::ptrdiff_t nb = p + sg, pf = forward ? p : nb;
-        const auto dqn = dq.get(nb);
-        const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf), rate(t, 0, pf));
-        const Real lm = lam[0][pf];
-        for (std::size_t v = 0; v < N; ++v)
-          acc[v] += half * (forward ? (fn[v] - f0_b[v * ni + i]) + lm * dqn[v]
-                                    : (fn[v] - f0_b[v * ni + i]) - lm * dqn[v]);
+    std::size_t pi = 0;  // the prefetches issued so far
+    // the line's first cell has no i-neighbour: dq = a
+    const int i_first = forward ? 0 : ni - 1;
+    state<Real, Dim> dqn;
+    for (std::size_t v = 0; v < N; ++v) dq(v, p0 + i_first) = dqn[v] = a_b[v * ni + i_first];
+    for (int n = 1; n < ni; ++n) {
+      for (const std::size_t e = pf.count * std::size_t(n) / std::size_t(ni - 1); pi < e; ++pi) pf.issue(pi);
+      const int i = forward ? n : ni - 1 - n;
+      const std::ptrdiff_t p = p0 + i, nb = p + sg, pf0 = forward ? p : nb;
+      const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
+      const Real h = h_b[i], hl = hl_b[i];
+      for (std::size_t v = 0; v < N; ++v) {
+        // off the chain: a -+ h F(q_nb).S + h lambda dq_nb
+        const Real c = forward ? a_b[v * ni + i] - h * f0_b[v * ni + i] : a_b[v * ni + i] + h * f0_b[v * ni + i];
+        const Real b = c + hl * dqn[v];
+        dqn[v] = forward ? b + h * fn[v] : b - h * fn[v];
+        dq(v, p) = dqn[v];
       }
-      Real dp;
-      if constexpr (diag_fn) dp = d_b[i];
-      else dp = diag[std::size_t(p)];
-      const Real inv = Real(1.0) / dp;
-      if (forward)
-        for (std::size_t v = 0; v < N; ++v) dq(v, p) = acc[v] * inv;
-      else
-        for (std::size_t v = 0; v < N; ++v) dq(v, p) -= acc[v] * inv;
-    };
-    if (forward)
-      for (int i = 0; i < ni; ++i) cell(i, i > 0);
-    else
-      for (int i = ni - 1; i >= 0; --i) cell(i, i < ni - 1);
+    }
   };
   if (Dim == 3 && nj > 1 && worth_threads(B.n_interior())) {
     // threads inside the block, pipelined (one parallel region, no barrier per plane):
