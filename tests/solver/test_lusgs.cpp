@@ -11,6 +11,7 @@
 // (the hyperplane order inside one block gives the same bits).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <vector>
