@@ -33,6 +33,13 @@ namespace squall {
 /// \brief Pseudo-time method of the steady iteration (euler_solver::iterate).
 enum class steady_method { lusgs, newton_krylov };
 
+/// \brief Right preconditioner of the Newton steps' FGMRES.
+enum class newton_preconditioner {
+  lusgs,    ///< the LU-SGS sweeps (lusgs.hpp): spectral-radius splitting, no matrix stored
+  roe_ilu,  ///< block ILU(0) of the assembled first-order Jacobian of the case's flux (roe_jacobian.hpp)
+  roe_sgs,  ///< symmetric block Gauss-Seidel on the same matrix
+};
+
 /// \brief Settings of the Newton-Krylov steps (used when steady_settings::method is
 /// newton_krylov).
 struct newton_krylov_settings {
@@ -46,6 +53,10 @@ struct newton_krylov_settings {
   double ser_exponent = 1.0;   ///< SER's exponent
   double fd_step = 1e-7;       ///< RMS of the finite-difference perturbation relative to 1 + RMS |Q|
   double max_change = 0.2;     ///< the Newton update is scaled so no cell's rho or p changes by more (relative)
+  newton_preconditioner preconditioner = newton_preconditioner::lusgs;
+  /// roe_ilu / roe_sgs: applications per preconditioning (1: each block alone; more:
+  /// defect corrections with the whole matrix, the blocks coupled through their interfaces)
+  int preconditioner_sweeps = 1;
 };
 
 /// \brief What an FGMRES solve reached.

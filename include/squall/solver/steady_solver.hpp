@@ -22,6 +22,7 @@
 #include "squall/solver/lusgs.hpp"
 #include "squall/solver/newton_krylov.hpp"
 #include "squall/solver/residual.hpp"
+#include "squall/solver/roe_jacobian.hpp"
 #include "squall/solver/viscous.hpp"
 
 namespace squall {
@@ -377,6 +378,7 @@ class euler_solver {
     m_nk_cfl = std::clamp(m_nk_cfl, std::min(m_set.cfl, m_set.cfl_start), std::max(m_set.cfl, nk.cfl_max));
     m_nk_res = res;
     set_pseudo_time(m_nk_cfl);
+    prepare_preconditioner();
     krylov_vector b(m_blocks.size());
     for (const std::size_t bl : m_local) b[bl] = field_type(m_blocks[bl].n_padded());
     for_blocks([&](std::size_t bl) {
@@ -500,6 +502,7 @@ class euler_solver {
   /// cells, or a negative density): so they sweep sigma v, with sigma making the RMS of
   /// sigma v nk.fd_step (1 + RMS |Q0|), and z = M^-1 (sigma v) / sigma.
   void precondition_linearised(const krylov_vector& v, krylov_vector& z) {
+    if (m_set.nk.preconditioner != newton_preconditioner::lusgs) return roe_precondition(v, z);
     const double sigma = perturbation_scale(v);
     if (!(sigma > 0.0)) {
       krylov_scale(z, Real(0.0));
@@ -515,6 +518,45 @@ class euler_solver {
         for (std::size_t k = 0; k < N; ++k) z[b](k, p) /= Real(sigma);
       });
     });
+  }
+
+  /// \brief After linearise() and set_pseudo_time(): assemble and factor the first-order
+  /// block Jacobian V/dt + dR1/dQ of every block at Q0 (roe_jacobian.hpp) when
+  /// nk.preconditioner is roe_ilu or roe_sgs; nothing for lusgs. newton_iterate calls it.
+  void prepare_preconditioner() {
+    const auto kind = m_set.nk.preconditioner;
+    if (kind == newton_preconditioner::lusgs) return;
+    if (m_nk_pc.n_blocks() != m_blocks.size()) m_nk_pc.set_topology(m_blocks, m_patches, m_links);
+    for_blocks([&](std::size_t b) {
+      m_nk_pc.assemble(b, m_gas, m_disc, m_blocks[b], m_nk_q0[b], m_w[b], m_nk_vdt[b], m_ctx, rates(b));
+      m_nk_pc.factor(b, kind == newton_preconditioner::roe_ilu ? block_factorisation::ilu0 : block_factorisation::sgs);
+    });
+  }
+  /// \brief The assembled first-order Jacobian of the last prepare_preconditioner().
+  const roe_jacobian<Dim>& preconditioner_matrix() const noexcept { return m_nk_pc; }
+  /// \brief V/dt_local of block b from the last set_pseudo_time().
+  const std::vector<Real>& pseudo_time_diagonal(std::size_t b) const { return m_nk_vdt[b]; }
+
+  /// \brief z = M^-1 v with the factored first-order Jacobian: each block's sweeps
+  /// (roe_jacobian::solve), then nk.preconditioner_sweeps - 1 defect corrections z +=
+  /// M^-1 (v - A z) with the whole assembled A (the interfaces coupled, lagged by one
+  /// sweep). Exactly linear in v, so no input scaling as the LU-SGS sweeps need.
+  void roe_precondition(const krylov_vector& v, krylov_vector& z) {
+    for_blocks([&](std::size_t b) { m_nk_pc.solve(b, m_blocks[b], v[b], z[b]); });
+    for (int sweep = 1; sweep < m_set.nk.preconditioner_sweeps; ++sweep) {
+      // the defect in R's storage (scratch during a linear solve: restore_base puts R0 back)
+      for_blocks([&](std::size_t b) { m_nk_pc.multiply(b, m_blocks[b], z, m_r[b]); });
+      for_blocks([&](std::size_t b) {
+        auto& r = m_r[b];
+        each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t k = 0; k < N; ++k) r(k, p) = v[b](k, p) - r(k, p);
+        });
+        m_nk_pc.solve(b, m_blocks[b], r, r);  // in place: a cell's v is read before its z is written
+        each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t k = 0; k < N; ++k) z[b](k, p) += r(k, p);
+        });
+      });
+    }
   }
 
   /// \brief x with (V/dt + dR/dQ) x = b to `tol` (relative) by FGMRES(nk.krylov_dim),
@@ -1185,6 +1227,7 @@ class euler_solver {
   double m_nk_cfl = 0.0, m_nk_res = 0.0, m_nk_relax = 1.0, m_nk_qrms = 0.0;
   bool m_nk_fallback = false;
   krylov_result m_nk_last{};
+  roe_jacobian<Dim> m_nk_pc;  ///< nk.preconditioner roe_ilu / roe_sgs: the assembled first-order Jacobian
 };
 
 }  // namespace squall
