@@ -66,6 +66,12 @@ inline constexpr name_table<limiter_kind, 3> limiter_kind_names{{
 inline constexpr name_table<squall::steady_method, 2> steady_method_names{
     {{"lusgs", squall::steady_method::lusgs}, {"newton-krylov", squall::steady_method::newton_krylov}}};
 
+/// \brief [numerics] nk_preconditioner (solver/newton_krylov.hpp, solver/roe_jacobian.hpp).
+inline constexpr name_table<squall::newton_preconditioner, 3> nk_preconditioner_names{
+    {{"lusgs", squall::newton_preconditioner::lusgs},
+     {"roe-ilu", squall::newton_preconditioner::roe_ilu},
+     {"roe-sgs", squall::newton_preconditioner::roe_sgs}}};
+
 /// \brief [gust] type.
 enum class gust_kind { harmonic, one_minus_cosine, sharp_edged, design, tabulated, none };
 inline constexpr name_table<gust_kind, 6> gust_kind_names{{{"harmonic", gust_kind::harmonic},
@@ -146,7 +152,8 @@ struct numerics_config {
   int iterations = 2000;
   double residual_drop = 8.0;  ///< orders of magnitude
   squall::steady_method steady_method = squall::steady_method::lusgs;
-  squall::newton_krylov_settings newton{};  ///< newton_start, krylov_dim, krylov_cycles, linear_tol, cfl_max
+  /// newton_start, krylov_dim, krylov_cycles, linear_tol, cfl_max, nk_preconditioner, nk_sweeps
+  squall::newton_krylov_settings newton{};
 };
 
 /// \brief [unsteady].

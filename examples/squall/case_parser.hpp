@@ -433,7 +433,8 @@ class case_reader {
 
   void read_numerics(const table_ctx& c) {
     check_keys(c, {"flux", "low_mach_fix", "order", "limiter", "cfl", "iterations", "residual_drop", "steady_method",
-                   "newton_start", "krylov_dim", "krylov_cycles", "linear_tol", "cfl_max"});
+                   "newton_start", "krylov_dim", "krylov_cycles", "linear_tol", "cfl_max", "nk_preconditioner",
+                   "nk_sweeps"});
     auto& n = m_cfg.numerics;
     read_enum(c, "flux", n.flux, flux_kind_names);
     read_bool(c, "low_mach_fix", n.low_mach_fix);
@@ -453,6 +454,9 @@ class case_reader {
     read_real(c, "linear_tol", nk.linear_tol, [](double v) { return v > 0.0 && v < 1.0; },
               "0 < linear_tol < 1 (relative linear residual of a Newton step)");
     read_real(c, "cfl_max", nk.cfl_max, positive, "a CFL number > 0 (the Newton steps' largest)");
+    read_enum(c, "nk_preconditioner", nk.preconditioner, nk_preconditioner_names);
+    read_int(c, "nk_sweeps", nk.preconditioner_sweeps, [](int v) { return v >= 1 && v <= 20; },
+             "1 <= nk_sweeps <= 20 (applications of the roe-ilu / roe-sgs preconditioner)");
   }
 
   void read_unsteady(const table_ctx& c) {

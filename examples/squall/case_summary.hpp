@@ -88,6 +88,8 @@ inline void print_case_summary(const case_config& cfg, std::ostream& os) {
     line("krylov_cycles", std::to_string(nk.max_cycles));
     line("linear_tol", num(nk.linear_tol));
     line("cfl_max", num(nk.cfl_max));
+    line("nk_preconditioner", str(name_of(nk_preconditioner_names, nk.preconditioner)));
+    if (nk.preconditioner != squall::newton_preconditioner::lusgs) line("nk_sweeps", std::to_string(nk.preconditioner_sweeps));
   }
   head("unsteady");
   line("dt", num(cfg.unsteady.dt));

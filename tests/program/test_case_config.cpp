@@ -143,6 +143,8 @@ krylov_dim = 20
 krylov_cycles = 3
 linear_tol = 0.01
 cfl_max = 500
+nk_preconditioner = "roe-sgs"
+nk_sweeps = 3
 
 [unsteady]
 dt = 0.01
@@ -208,6 +210,8 @@ analysis = "unsteady"
   CHECK(c.numerics.newton.max_cycles == 3);
   CHECK(c.numerics.newton.linear_tol == 0.01);
   CHECK(c.numerics.newton.cfl_max == 500.0);
+  CHECK(c.numerics.newton.preconditioner == squall::newton_preconditioner::roe_sgs);
+  CHECK(c.numerics.newton.preconditioner_sweeps == 3);
   CHECK(c.unsteady.dt == 0.01);
   CHECK(c.unsteady.steps == 77);
   CHECK(c.unsteady.subiterations == 5);
@@ -363,6 +367,9 @@ TEST_CASE("case_config: rejections name file, line, key and what was expected") 
        "case.toml:4: [numerics] krylov_cycles = 0: expected 1 <= krylov_cycles*"},
       {"linear_tol", g + "[numerics]\nlinear_tol = 1.0\n", "case.toml:4: [numerics] linear_tol = 1.0: expected 0 < linear_tol < 1*"},
       {"cfl_max", g + "[numerics]\ncfl_max = -5\n", "case.toml:4: [numerics] cfl_max = -5: expected a CFL number > 0*"},
+      {"nk_preconditioner", g + "[numerics]\nnk_preconditioner = \"roe\"\n",
+       "case.toml:4: [numerics] nk_preconditioner = \"roe\": expected \"lusgs\", \"roe-ilu\" or \"roe-sgs\""},
+      {"nk_sweeps", g + "[numerics]\nnk_sweeps = 0\n", "case.toml:4: [numerics] nk_sweeps = 0: expected 1 <= nk_sweeps <= 20*"},
       {"dt zero", g + "[unsteady]\ndt = 0\n", "case.toml:4: [unsteady] dt = 0: expected a time step > 0*"},
       {"dt negative", g + "[unsteady]\ndt = -0.1\n", "case.toml:4: [unsteady] dt = -0.1: expected a time step > 0*"},
       {"steps", g + "[unsteady]\nsteps = 0\n", "case.toml:4: [unsteady] steps = 0: expected a step count >= 1"},
@@ -414,7 +421,8 @@ TEST_CASE("case_config: rejections name file, line, key and what was expected") 
       {"unknown table", g + "[flows]\nmach = 2\n", "case.toml:3: unknown table [flows] (did you mean flow?)*"},
       {"unknown key", g + "[numerics]\nfluxx = \"roe\"\n",
        "case.toml:4: [numerics] unknown key fluxx (did you mean flux?); expected flux, low_mach_fix, order, limiter, "
-       "cfl, iterations, residual_drop, steady_method, newton_start, krylov_dim, krylov_cycles, linear_tol or cfl_max"},
+       "cfl, iterations, residual_drop, steady_method, newton_start, krylov_dim, krylov_cycles, linear_tol, cfl_max, "
+       "nk_preconditioner or nk_sweeps"},
       {"key outside tables", "mach = 2\n" + g, "case.toml:1: unknown key mach outside any table*"},
       {"grid not a table", "grid = 3\n", "case.toml:1: grid = 3: expected a table [grid]"},
       {"grid file missing", "[grid]\nmeters_per_unit = 1\n", "case.toml:1: [grid] file is missing*"},

@@ -57,6 +57,9 @@ struct newton_krylov_settings {
   /// roe_ilu / roe_sgs: applications per preconditioning (1: each block alone; more:
   /// defect corrections with the whole matrix, the blocks coupled through their interfaces)
   int preconditioner_sweeps = 1;
+  /// roe_ilu / roe_sgs: the face derivatives are assembled every jacobian_lag-th Newton
+  /// step (1: every step); in between only V/dt changes and the pivots are factored again
+  int jacobian_lag = 1;
 };
 
 /// \brief What an FGMRES solve reached.

@@ -10,11 +10,12 @@
 /// (N = Dim + 2) doubles, row major: the diagonal D_c = V/dt_c + sum of the cell's face
 /// derivatives, its inverse (of D, or of the ILU(0) pivot D'), and per direction d the
 /// lower block (the coefficient of Q_{c - e_d}) and the upper one (of Q_{c + e_d}):
-/// 8 blocks of 25 doubles, 1600 bytes per cell in 3D (6 of 16, 768 bytes, in 2D).
+/// 8 blocks of 25 doubles, 1600 bytes per cell in 3D (6 of 16, 768 bytes, in 2D), and
+/// the V/dt in D (8 bytes), so a lagged matrix takes a new CFL number without the faces.
 ///
 /// The face derivatives dF/dQ_l, dF/dQ_r are exact (to round-off): the complex step
-/// (Squire & Trapp 1998) of the generic flux code, one column at a time, 2 N flux
-/// evaluations in std::complex<double> per face. At a boundary patch the ghost state is
+/// (Squire & Trapp 1998) of the generic flux code on xsimd's batches of complex lanes,
+/// one column per lane (AVX2: 4 lanes, so 2 x 2 flux evaluations per face in 3D). At a boundary patch the ghost state is
 /// a function of the interior cell (slip wall and symmetry: the mirror state, far field:
 /// the Riemann-invariant state, extrapolation: the copy; boundary_conditions.hpp), and the
 /// complex step rides through it, so the boundary's derivative is in D. At a block
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include "squall/core/scalar.hpp"
+#include "squall/core/simd_access.hpp"
 #include "squall/flux/numerical_flux.hpp"
 #include "squall/gas/ideal_gas.hpp"
 #include "squall/mesh/block.hpp"
@@ -173,8 +175,8 @@ class roe_jacobian {
   static constexpr std::size_t N = n_vars<Dim>;
   static constexpr std::size_t NN = N * N;
   static constexpr std::size_t n_slots = 2 + 2 * std::size_t(Dim);
-  /// \brief Matrix bytes per interior cell (1600 in 3D, 768 in 2D).
-  static constexpr std::size_t bytes_per_cell = n_slots * NN * sizeof(double);
+  /// \brief Matrix bytes per interior cell (1608 in 3D, 776 in 2D).
+  static constexpr std::size_t bytes_per_cell = (n_slots * NN + 1) * sizeof(double);
 
   /// \brief One block's matrix: n_slots blocks of N x N per interior cell (compact index
   /// i + ni (j + nj k)), and the interface couplings (which boundary slots hold a
@@ -191,6 +193,7 @@ class roe_jacobian {
       std::ptrdiff_t donor;  ///< padded index in the donor block
     };
     std::vector<coupling> links;
+    std::vector<double> vdt;  ///< the V/dt in the diagonal blocks, per interior cell
     double* blk(std::size_t c, std::size_t s) { return a.data() + (c * n_slots + s) * NN; }
     const double* blk(std::size_t c, std::size_t s) const { return a.data() + (c * n_slots + s) * NN; }
   };
@@ -233,7 +236,11 @@ class roe_jacobian {
   void assemble(std::size_t b, const ideal_gas& gas, const discretisation& disc, const block<Dim, Real>& B,
                 const cell_field<Real, N>& q, const cell_field<Real, N>& w, const std::vector<Real>& vdt,
                 const bc_context<Dim, Real>& ctx, const face_rates<Dim, Real>* sdot) {
-    using cplx = std::complex<double>;
+    // the complex step on xsimd's batch of complex lanes (core/simd_access.hpp): lane l
+    // carries column c0 + l, so a face side takes ceil(N / L) flux evaluations
+    using C = simd_t<std::complex<double>>;
+    using R = simd_t<double>;
+    constexpr std::size_t L = lanes_v<C>;
     auto& M = m_b[b];
     const int ni = B.n(0), nj = B.n(1), nk = Dim == 3 ? B.n(2) : 1;
     M.a.assign(std::size_t(ni) * std::size_t(nj) * std::size_t(nk) * n_slots * NN, 0.0);
@@ -244,9 +251,10 @@ class roe_jacobian {
       for (std::size_t v = 0; v < N; ++v) s[v] = to_double(f(v, p));
       return s;
     };
-    const auto to_c = [](const state<double, Dim>& s) {
-      state<cplx, Dim> c;
-      for (std::size_t v = 0; v < N; ++v) c[v] = cplx(s[v], 0.0);
+    const auto bc = [](double x) { return C(R(x), R(0.0)); };
+    const auto to_c = [&](const state<double, Dim>& s) {
+      state<C, Dim> c;
+      for (std::size_t v = 0; v < N; ++v) c[v] = bc(s[v]);
       return c;
     };
     state<double, Dim> winf_d;
@@ -257,23 +265,33 @@ class roe_jacobian {
     // the conserved states; prim gives the face states from the (complex) conserved
     // ones; jl or jr null: that side is not an unknown
     std::array<double, NN> jl{}, jr{};
-    const auto face_jac = [&](const state<double, Dim>& ul, const state<double, Dim>& ur, const vec<cplx, Dim>& S,
-                              const cplx& sd, auto&& prim, double* JL, double* JR) {
+    const auto face_jac = [&](const state<double, Dim>& ul, const state<double, Dim>& ur, const vec<C, Dim>& S,
+                              const C& sd, auto&& prim, double* JL, double* JR) {
       for (int side = 0; side < 2; ++side) {
         double* J = side == 0 ? JL : JR;
         if (!J) continue;
-        for (std::size_t c = 0; c < N; ++c) {
+        for (std::size_t c0 = 0; c0 < N; c0 += L) {
           auto uL = to_c(ul), uR = to_c(ur);
-          (side == 0 ? uL : uR)[c] += cplx(0.0, h);
-          state<cplx, Dim> wl, wr;
+          auto& u = side == 0 ? uL : uR;
+          const auto& ur0 = side == 0 ? ul : ur;
+          for (std::size_t v = 0; v < N; ++v) {
+            if (v < c0 || v >= c0 + L) continue;
+            alignas(64) double im[L] = {};
+            im[v - c0] = h;
+            u[v] = C(R(ur0[v]), R::load_aligned(im));
+          }
+          state<C, Dim> wl, wr;
           prim(uL, uR, wl, wr);
           const auto F = numerical_flux<Dim>(disc.flux, gas, wl, wr, S, sd, disc.entropy_fix, disc.low_mach_fix);
-          for (std::size_t r = 0; r < N; ++r) J[r * N + c] = F[r].imag() / h;
+          for (std::size_t r = 0; r < N; ++r) {
+            alignas(64) double im[L];
+            F[r].imag().store_aligned(im);
+            for (std::size_t l = 0; l < L && c0 + l < N; ++l) J[r * N + c0 + l] = im[l] / h;
+          }
         }
       }
     };
-    const auto plain = [&](const state<cplx, Dim>& uL, const state<cplx, Dim>& uR, state<cplx, Dim>& wl,
-                           state<cplx, Dim>& wr) {
+    const auto plain = [&](const state<C, Dim>& uL, const state<C, Dim>& uR, state<C, Dim>& wl, state<C, Dim>& wr) {
       wl = gas.to_primitive<Dim>(uL);
       wr = gas.to_primitive<Dim>(uR);
     };
@@ -285,13 +303,15 @@ class roe_jacobian {
       const int nd = B.n(d);
       for_each_face(B, d, [&](int i, int j, int k, std::ptrdiff_t p) {
         const int id = d == 0 ? i : d == 1 ? j : k;
-        vec<cplx, Dim> S;
-        double area2 = 0.0;
+        vec<C, Dim> S;
+        double area2 = 0.0, Sd[Dim];
         for (int e = 0; e < Dim; ++e) {
-          S[e] = cplx(to_double(B.face(d, e, p)), 0.0);
-          area2 += S[e].real() * S[e].real();
+          Sd[e] = to_double(B.face(d, e, p));
+          S[e] = bc(Sd[e]);
+          area2 += Sd[e] * Sd[e];
         }
-        const cplx sd(sdot ? to_double((*sdot)[d][p]) : 0.0, 0.0);
+        const double sdd = sdot ? to_double((*sdot)[d][p]) : 0.0;
+        const C sd = bc(sdd);
         const int ii[3] = {i, j, k};
         auto cell_of = [&](int off) {  // compact index of the cell at id + off along d
           int c3[3] = {ii[0], ii[1], ii[2]};
@@ -319,23 +339,23 @@ class roe_jacobian {
           const auto& P = m_patches[std::size_t(tag)];
           const double area = std::sqrt(area2), safe = area > 0.0 ? area : 1.0;
           const double out = P.face.side == 0 ? -1.0 : 1.0;
-          vec<cplx, Dim> nrm;
-          for (int e = 0; e < Dim; ++e) nrm[e] = cplx(out * S[e].real() / safe, 0.0);
-          const cplx vb(out * sd.real() / safe, 0.0);
+          vec<C, Dim> nrm;
+          for (int e = 0; e < Dim; ++e) nrm[e] = bc(out * Sd[e] / safe);
+          const C vb = bc(out * sdd / safe);
           const auto fixed = to_c(wg);
-          const auto ghost = [&](const state<cplx, Dim>& ucell, state<cplx, Dim>& wcell, state<cplx, Dim>& wgh) {
+          const auto ghost = [&](const state<C, Dim>& ucell, state<C, Dim>& wcell, state<C, Dim>& wgh) {
             wcell = gas.to_primitive<Dim>(ucell);
             wgh = first_ghost_state<Dim>(P.type, ctx.no_slip, gas, wcell, winf, nrm, vb, fixed);
           };
           if (lo)
             face_jac(ui, ui, S, sd,
-                     [&](const state<cplx, Dim>&, const state<cplx, Dim>& uR, state<cplx, Dim>& wl, state<cplx, Dim>& wr) {
+                     [&](const state<C, Dim>&, const state<C, Dim>& uR, state<C, Dim>& wl, state<C, Dim>& wr) {
                        ghost(uR, wr, wl);
                      },
                      nullptr, jr.data());
           else
             face_jac(ui, ui, S, sd,
-                     [&](const state<cplx, Dim>& uL, const state<cplx, Dim>&, state<cplx, Dim>& wl, state<cplx, Dim>& wr) {
+                     [&](const state<C, Dim>& uL, const state<C, Dim>&, state<C, Dim>& wl, state<C, Dim>& wr) {
                        ghost(uL, wl, wr);
                      },
                      jl.data(), nullptr);
@@ -357,12 +377,24 @@ class roe_jacobian {
         }
       });
     }
+    M.vdt.assign(M.a.size() / (n_slots * NN), 0.0);
+    set_pseudo_time(b, B, vdt);
+  }
+
+  /// \brief V/dt of block b's diagonal blocks to vdt (per padded cell), the face
+  /// derivatives kept: a lagged Jacobian at a new CFL number. Then factor() again.
+  template <class Real>
+  void set_pseudo_time(std::size_t b, const block<Dim, Real>& B, const std::vector<Real>& vdt) {
+    auto& M = m_b[b];
+    const int ni = M.n[0], nj = M.n[1], nk = Dim == 3 ? M.n[2] : 1;
+    std::size_t c = 0;
     for (int k = 0; k < nk; ++k)
       for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          double* D = M.blk(compact(i, j, k), slot_diag);
+        for (int i = 0; i < ni; ++i, ++c) {
+          double* D = M.blk(c, slot_diag);
           const double v = to_double(vdt[std::size_t(B.idx(i, j, k))]);
-          for (std::size_t e = 0; e < N; ++e) D[e * N + e] += v;
+          for (std::size_t e = 0; e < N; ++e) D[e * N + e] += v - M.vdt[c];
+          M.vdt[c] = v;
         }
   }
 
@@ -408,35 +440,46 @@ class roe_jacobian {
     const auto& M = m_b[b];
     const int ni = M.n[0], nj = M.n[1], nk = Dim == 3 ? M.n[2] : 1;
     const std::size_t st[3] = {1, std::size_t(ni), std::size_t(ni) * std::size_t(nj)};
-    const std::size_t nc = std::size_t(ni) * std::size_t(nj) * std::size_t(nk);
+    // the line along i keeps the previous cell's z in registers; the j and k neighbours
+    // come from the field (final already in the sweep's order)
     for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          const std::size_t c = std::size_t(i) + st[1] * std::size_t(j) + st[2] * std::size_t(k);
-          const std::ptrdiff_t p = B.idx(i, j, k);
-          const int id[3] = {i, j, k};
+      for (int j = 0; j < nj; ++j) {
+        const int id[3] = {0, j, k};
+        const std::ptrdiff_t p0 = B.idx(0, j, k);
+        std::size_t c = st[1] * std::size_t(j) + st[2] * std::size_t(k);
+        std::array<Real, N> prev{};
+        for (int i = 0; i < ni; ++i, ++c) {
+          const std::ptrdiff_t p = p0 + i;
           std::array<Real, N> acc = v.get(p);
-          for (int d = 0; d < Dim; ++d)
+          if (i > 0) detail::bj::gemv_sub<N>(M.blk(c, slot_lower(0)), prev, acc);
+          for (int d = 1; d < Dim; ++d)
             if (id[d] > 0) detail::bj::gemv_sub<N>(M.blk(c, slot_lower(d)), z.get(p - B.stride(d)), acc);
-          z.set(p, detail::bj::gemv<N>(M.blk(c, slot_inv), acc));
+          prev = detail::bj::gemv<N>(M.blk(c, slot_inv), acc);
+          z.set(p, prev);
         }
-    for (std::size_t cc = nc; cc-- > 0;) {
-      const int i = int(cc % std::size_t(ni)), j = int((cc / st[1]) % std::size_t(nj)), k = int(cc / st[2]);
-      const std::ptrdiff_t p = B.idx(i, j, k);
-      const int id[3] = {i, j, k};
-      std::array<Real, N> acc{};
-      for (auto& x : acc) x = Real(0.0);
-      bool any = false;
-      for (int d = 0; d < Dim; ++d)
-        if (id[d] < M.n[d] - 1) {
-          detail::bj::gemv_add<N>(M.blk(cc, slot_upper(d)), z.get(p + B.stride(d)), acc);
-          any = true;
+      }
+    for (int k = nk - 1; k >= 0; --k)
+      for (int j = nj - 1; j >= 0; --j) {
+        const int id[3] = {0, j, k};
+        const bool up_j = j < nj - 1, up_k = Dim == 3 && k < nk - 1;
+        const std::ptrdiff_t p0 = B.idx(0, j, k);
+        std::size_t c = std::size_t(ni - 1) + st[1] * std::size_t(j) + st[2] * std::size_t(k);
+        std::array<Real, N> next{};
+        for (int i = ni - 1; i >= 0; --i, --c) {
+          const std::ptrdiff_t p = p0 + i;
+          auto zc = z.get(p);
+          if (i < ni - 1 || up_j || up_k) {
+            std::array<Real, N> acc{};
+            for (auto& x : acc) x = Real(0.0);
+            if (i < ni - 1) detail::bj::gemv_add<N>(M.blk(c, slot_upper(0)), next, acc);
+            for (int d = 1; d < Dim; ++d)
+              if (id[d] < M.n[d] - 1) detail::bj::gemv_add<N>(M.blk(c, slot_upper(d)), z.get(p + B.stride(d)), acc);
+            detail::bj::gemv_sub<N>(M.blk(c, slot_inv), acc, zc);
+            z.set(p, zc);
+          }
+          next = zc;
         }
-      if (!any) continue;
-      auto zc = z.get(p);
-      detail::bj::gemv_sub<N>(M.blk(cc, slot_inv), acc, zc);
-      z.set(p, zc);
-    }
+      }
   }
 
   /// \brief y = A x on block b with the assembled matrix, the interface couplings

@@ -522,13 +522,19 @@ class euler_solver {
 
   /// \brief After linearise() and set_pseudo_time(): assemble and factor the first-order
   /// block Jacobian V/dt + dR1/dQ of every block at Q0 (roe_jacobian.hpp) when
-  /// nk.preconditioner is roe_ilu or roe_sgs; nothing for lusgs. newton_iterate calls it.
+  /// nk.preconditioner is roe_ilu or roe_sgs (the faces every nk.jacobian_lag-th call,
+  /// else only the new V/dt); nothing for lusgs. newton_iterate calls it.
   void prepare_preconditioner() {
     const auto kind = m_set.nk.preconditioner;
     if (kind == newton_preconditioner::lusgs) return;
     if (m_nk_pc.n_blocks() != m_blocks.size()) m_nk_pc.set_topology(m_blocks, m_patches, m_links);
+    const bool fresh = m_nk_pc_age <= 0 || m_nk_pc_age >= std::max(1, m_set.nk.jacobian_lag);
+    m_nk_pc_age = fresh ? 1 : m_nk_pc_age + 1;
     for_blocks([&](std::size_t b) {
-      m_nk_pc.assemble(b, m_gas, m_disc, m_blocks[b], m_nk_q0[b], m_w[b], m_nk_vdt[b], m_ctx, rates(b));
+      if (fresh)
+        m_nk_pc.assemble(b, m_gas, m_disc, m_blocks[b], m_nk_q0[b], m_w[b], m_nk_vdt[b], m_ctx, rates(b));
+      else
+        m_nk_pc.set_pseudo_time(b, m_blocks[b], m_nk_vdt[b]);
       m_nk_pc.factor(b, kind == newton_preconditioner::roe_ilu ? block_factorisation::ilu0 : block_factorisation::sgs);
     });
   }
@@ -1228,6 +1234,7 @@ class euler_solver {
   bool m_nk_fallback = false;
   krylov_result m_nk_last{};
   roe_jacobian<Dim> m_nk_pc;  ///< nk.preconditioner roe_ilu / roe_sgs: the assembled first-order Jacobian
+  int m_nk_pc_age = 0;        ///< prepare_preconditioner calls since the faces were assembled (0: never)
 };
 
 }  // namespace squall
