@@ -16,7 +16,12 @@ file(WRITE "${WORK}/open.toml" "[grid]\nfile = \"g.xyz\"\n")
 file(WRITE "${WORK}/bad.toml" "[grid]\nfile = \"g.xyz\"\n\n[numerics]\norder = 4\n")
 file(WRITE "${WORK}/bad_method.toml" "[grid]\nfile = \"g.xyz\"\n\n[numerics]\nsteady_method = \"gmres\"\n")
 file(WRITE "${WORK}/bad_pc.toml" "[grid]\nfile = \"g.xyz\"\n\n[numerics]\nsteady_method = \"newton-krylov\"\nnk_preconditioner = \"ilu\"\n")
-file(WRITE "${WORK}/nk.toml" "[grid]\nfile = \"g.xyz\"\n\n[numerics]\nsteady_method = \"newton-krylov\"\nnk_preconditioner = \"roe-ilu\"\n")
+file(WRITE "${WORK}/nk.toml" "[grid]\nfile = \"g.xyz\"\n\n[flow]\nmach = 2.0\n"
+     "[numerics]\nsteady_method = \"newton-krylov\"\nnk_preconditioner = \"roe-ilu\"\n"
+     "[[boundary]]\nblock = 1\nface = \"jmin\"\ntype = \"wall\"\n"
+     "[[boundary]]\nblock = 1\nface = \"jmax\"\ntype = \"farfield\"\n"
+     "[[boundary]]\nblock = 1\nface = \"imin\"\ntype = \"supersonic-inflow\"\n"
+     "[[boundary]]\nblock = 1\nface = \"imax\"\ntype = \"supersonic-outflow\"\n")
 
 set(failures 0)
 include("${CMAKE_CURRENT_LIST_DIR}/expect_status.cmake")
@@ -30,7 +35,7 @@ expect(0 "ok: case\\.toml is a valid case" check case.toml)
 expect(2 "bad\\.toml:5: \\[numerics\\] order = 4: expected 1, 2 or 3" check bad.toml)
 expect(2 "bad_method\\.toml:5: \\[numerics\\] steady_method = \"gmres\": expected \"lusgs\" or \"newton-krylov\"" check bad_method.toml)
 expect(2 "bad_pc\\.toml:6: \\[numerics\\] nk_preconditioner = \"ilu\": expected \"lusgs\", \"roe-ilu\" or \"roe-sgs\"" check bad_pc.toml)
-expect(0 "nk_preconditioner = roe-ilu\n  nk_sweeps = 1  # default" check nk.toml)
+expect(0 "nk_preconditioner = \"roe-ilu\"\n  nk_sweeps = 1  # default" check nk.toml)
 expect(2 "full: the output folder exists and is not empty" run case.toml --out full)
 expect(0 "CL" run case.toml --out full --force)
 expect(2 "face imin, cells j 1\\.\\.1 \\(1 faces\\): neither covered by a boundary patch" run open.toml --out open)

@@ -230,7 +230,7 @@ analysis = "unsteady"
   CHECK(c.run.analysis == analysis_kind::unsteady);
   CHECK(c.warnings.empty());
   CHECK(c.key_lines.at("flow.mach") == 23);
-  CHECK(c.key_lines.at("dynamics.damping") == 63);
+  CHECK(c.key_lines.at("dynamics.damping") == 65);
   CHECK(c.text == text);
 }
 

@@ -204,6 +204,49 @@ TEST_CASE("the ILU(0) and Gauss-Seidel sweeps, iterated, solve the assembled mat
   }
 }
 
+TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt") {
+  // jacobian_lag 3: the second and third prepare_preconditioner calls only move V/dt;
+  // at an unchanged state that is the fresh matrix at the new CFL (to round-off), and
+  // after a change of the state it is still the old state's face derivatives
+  steady_settings st;
+  st.method = steady_method::newton_krylov;
+  st.nk.preconditioner = newton_preconditioner::roe_ilu;
+  st.nk.jacobian_lag = 3;
+  auto s = box_solver<double>(flux_type::modified_hllew, st);
+  const auto un = unknowns(s);
+  const int n = int(un.size());
+  const auto vdt = [&]() {
+    Eigen::VectorXd v(n);
+    for (int r = 0; r < n; ++r) v(r) = s.pseudo_time_diagonal(un[std::size_t(r)].b)[std::size_t(un[std::size_t(r)].p)];
+    return v;
+  };
+  s.linearise();
+  s.set_pseudo_time(5.0);
+  s.prepare_preconditioner();
+  const Eigen::MatrixXd J5 = assembled(s, un) - Eigen::MatrixXd(vdt().asDiagonal());
+  s.set_pseudo_time(40.0);
+  s.prepare_preconditioner();  // lagged
+  const Eigen::MatrixXd A_lag = assembled(s, un);
+  CHECK((A_lag - Eigen::MatrixXd(vdt().asDiagonal()) - J5).cwiseAbs().maxCoeff() < 1e-13 * J5.cwiseAbs().maxCoeff());
+  auto t = s.settings();
+  t.nk.jacobian_lag = 1;  // fresh from now on
+  s.set_settings(t);
+  s.prepare_preconditioner();
+  CHECK((assembled(s, un) - A_lag).cwiseAbs().maxCoeff() < 1e-13 * A_lag.cwiseAbs().maxCoeff());
+  // a changed state: the fresh matrix moves, the lagged one would not
+  t.nk.jacobian_lag = 3;
+  s.set_settings(t);
+  s.q(0)(0, s.blocks()[0].idx(1, 1, 0)) *= 1.05;
+  s.linearise();
+  s.set_pseudo_time(40.0);
+  s.prepare_preconditioner();  // the second call since the fresh one: lagged, the faces of the state before
+  CHECK((assembled(s, un) - A_lag).cwiseAbs().maxCoeff() < 1e-13 * A_lag.cwiseAbs().maxCoeff());
+  t.nk.jacobian_lag = 1;
+  s.set_settings(t);
+  s.prepare_preconditioner();
+  CHECK((assembled(s, un) - A_lag).cwiseAbs().maxCoeff() > 1e-4 * A_lag.cwiseAbs().maxCoeff());
+}
+
 namespace {
 
 /// test_newton_krylov's tiny mesh: a 2-block O-grid around NACA 0012 at M 0.8.
