@@ -240,11 +240,13 @@ TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt")
   s.linearise();
   s.set_pseudo_time(40.0);
   s.prepare_preconditioner();  // the second call since the fresh one: lagged, the faces of the state before
-  CHECK((assembled(s, un) - A_lag).cwiseAbs().maxCoeff() < 1e-13 * A_lag.cwiseAbs().maxCoeff());
+  // (V/dt is the new state's: its face radii moved)
+  const auto faces = [&]() { return Eigen::MatrixXd(assembled(s, un) - Eigen::MatrixXd(vdt().asDiagonal())); };
+  CHECK((faces() - J5).cwiseAbs().maxCoeff() < 1e-13 * J5.cwiseAbs().maxCoeff());
   t.nk.jacobian_lag = 1;
   s.set_settings(t);
   s.prepare_preconditioner();
-  CHECK((assembled(s, un) - A_lag).cwiseAbs().maxCoeff() > 1e-4 * A_lag.cwiseAbs().maxCoeff());
+  CHECK((faces() - J5).cwiseAbs().maxCoeff() > 1e-4 * J5.cwiseAbs().maxCoeff());
 }
 
 namespace {
