@@ -22,7 +22,7 @@
 // M 2 grid of the M 2.0 cases, then pass mach=2); Newton-Krylov (steady_method newton_krylov,
 // newton_krylov.hpp): nk (0: LU-SGS only, 1: Newton-Krylov), nkstart (LU-SGS iterations first,
 // 200), m (30), cycles (2), ltol (0.05), cflmax (1000), ser (1), fd (1e-7), maxchange (0.2),
-// pc (the preconditioner: 0 LU-SGS, 1 roe-ilu, 2 roe-sgs), sweeps (1, its applications),
+// pc (the preconditioner: 0 LU-SGS, 1 roe-ilu (the default), 2 roe-sgs), sweeps (1, its applications),
 // lag (1, Newton steps between assemblies of its face derivatives),
 // stop (the residual drop that ends the run, 0: none); a Newton step's line gives its CPU
 // time, CFL, Krylov steps and linear residual.

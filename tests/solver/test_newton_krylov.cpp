@@ -93,6 +93,7 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
   st.cfl_ramp_iterations = 20;
   st.nk.krylov_dim = 60;
   st.nk.max_cycles = 20;
+  st.nk.preconditioner = newton_preconditioner::lusgs;  // the LU-SGS sweeps (test_roe_jacobian: the Roe ILU)
   auto s = airfoil(12, 6, st);
   for (int it = 0; it < 40; ++it) s.iterate();  // a non-uniform state: the operator is the full one
   s.linearise();
@@ -239,7 +240,7 @@ TEST_CASE("Newton-Krylov converges the M 0.9 SST wing-body steady start 8 orders
   st.method = steady_method::newton_krylov;
   const auto [n_nk, cl_nk] = run(st, 200 + 40, d_nk);  // 200 LU-SGS, then Newton steps of <= 60 products
   CHECK(d_nk >= 8.0);
-  CHECK(n_nk - 200 <= 30);  // 22 Newton steps measured
+  CHECK(n_nk - 200 <= 18);  // 12 Newton steps measured with roe-ilu (22 with the LU-SGS preconditioner)
   CHECK(d_lusgs < 5.5);
   // LU-SGS run on to the same 8 orders (3000 iterations): the same steady CL
   st.method = steady_method::lusgs;

@@ -7,8 +7,9 @@
 /// Anal. 35(2), 1998; Knoll & Keyes, J. Comput. Phys. 193, 2004): each Newton step solves
 ///   (V/dt_local + dR/dQ) dQ = -R(Q)
 /// by FGMRES(m), the Jacobian-vector products by a one-sided finite difference of the full
-/// (third-order) residual, right-preconditioned by the LU-SGS sweeps of the first-order
-/// implicit operator (lusgs.hpp). The LU-SGS sweeps take their flux increments as
+/// (third-order) residual, right-preconditioned by block ILU(0) of the assembled
+/// first-order Jacobian of the case's flux (roe_jacobian.hpp; the default) or by the
+/// LU-SGS sweeps of the first-order implicit operator (lusgs.hpp). The LU-SGS sweeps take their flux increments as
 /// F(q + dq) - F(q), so the preconditioner is not exactly linear in its input: hence the
 /// flexible variant (Saad, SIAM J. Sci. Comput. 14(2), 1993, Alg. 2.2), which keeps the
 /// preconditioned vectors z_j = M^-1 v_j and is correct for any z_j. The CFL number of
@@ -53,7 +54,9 @@ struct newton_krylov_settings {
   double ser_exponent = 1.0;   ///< SER's exponent
   double fd_step = 1e-7;       ///< RMS of the finite-difference perturbation relative to 1 + RMS |Q|
   double max_change = 0.2;     ///< the Newton update is scaled so no cell's rho or p changes by more (relative)
-  newton_preconditioner preconditioner = newton_preconditioner::lusgs;
+  /// roe_ilu by default: on the M 0.9 SST start 8.3 orders in 192 s of CPU where LU-SGS
+  /// preconditioning reached 2.8 (bench/README.md, session 8); M 2 SST 2.2x, NACA 0012 3.1x faster
+  newton_preconditioner preconditioner = newton_preconditioner::roe_ilu;
   /// roe_ilu / roe_sgs: applications per preconditioning (1: each block alone; more:
   /// defect corrections with the whole matrix, the blocks coupled through their interfaces)
   int preconditioner_sweeps = 1;
