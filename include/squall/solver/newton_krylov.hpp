@@ -55,7 +55,8 @@ struct newton_krylov_settings {
   double fd_step = 1e-7;       ///< RMS of the finite-difference perturbation relative to 1 + RMS |Q|
   double max_change = 0.2;     ///< the Newton update is scaled so no cell's rho or p changes by more (relative)
   /// roe_ilu by default: on the M 0.9 SST start 8.3 orders in 192 s of CPU where LU-SGS
-  /// preconditioning reached 2.8 (bench/README.md, session 8); M 2 SST 2.2x, NACA 0012 3.1x faster
+  /// preconditioning reached 2.8 (README, session 8); M 2 SST and NACA 0012 2.2x and 2.6 - 3.1x
+  /// faster than with it, and faster than LU-SGS alone
   newton_preconditioner preconditioner = newton_preconditioner::roe_ilu;
   /// roe_ilu / roe_sgs: applications per preconditioning (1: each block alone; more:
   /// defect corrections with the whole matrix, the blocks coupled through their interfaces)
