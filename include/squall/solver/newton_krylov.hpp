@@ -7,8 +7,9 @@
 /// Anal. 35(2), 1998; Knoll & Keyes, J. Comput. Phys. 193, 2004): each Newton step solves
 ///   (V/dt_local + dR/dQ) dQ = -R(Q)
 /// by FGMRES(m), the Jacobian-vector products by a one-sided finite difference of the full
-/// (third-order) residual, right-preconditioned by the LU-SGS sweeps of the first-order
-/// implicit operator (lusgs.hpp). The LU-SGS sweeps take their flux increments as
+/// (third-order) residual, right-preconditioned by block ILU(0) of the assembled
+/// first-order Jacobian of the case's flux (roe_jacobian.hpp; the default) or by the
+/// LU-SGS sweeps of the first-order implicit operator (lusgs.hpp). The LU-SGS sweeps take their flux increments as
 /// F(q + dq) - F(q), so the preconditioner is not exactly linear in its input: hence the
 /// flexible variant (Saad, SIAM J. Sci. Comput. 14(2), 1993, Alg. 2.2), which keeps the
 /// preconditioned vectors z_j = M^-1 v_j and is correct for any z_j. The CFL number of
@@ -33,6 +34,13 @@ namespace squall {
 /// \brief Pseudo-time method of the steady iteration (euler_solver::iterate).
 enum class steady_method { lusgs, newton_krylov };
 
+/// \brief Right preconditioner of the Newton steps' FGMRES.
+enum class newton_preconditioner {
+  lusgs,    ///< the LU-SGS sweeps (lusgs.hpp): spectral-radius splitting, no matrix stored
+  roe_ilu,  ///< block ILU(0) of the assembled first-order Jacobian of the case's flux (roe_jacobian.hpp)
+  roe_sgs,  ///< symmetric block Gauss-Seidel on the same matrix
+};
+
 /// \brief Settings of the Newton-Krylov steps (used when steady_settings::method is
 /// newton_krylov).
 struct newton_krylov_settings {
@@ -46,6 +54,16 @@ struct newton_krylov_settings {
   double ser_exponent = 1.0;   ///< SER's exponent
   double fd_step = 1e-7;       ///< RMS of the finite-difference perturbation relative to 1 + RMS |Q|
   double max_change = 0.2;     ///< the Newton update is scaled so no cell's rho or p changes by more (relative)
+  /// roe_ilu by default: on the M 0.9 SST start 8.3 orders in 192 s of CPU where LU-SGS
+  /// preconditioning reached 2.8 (README, session 8); M 2 SST and NACA 0012 2.2x and 2.6 - 3.1x
+  /// faster than with it, and faster than LU-SGS alone
+  newton_preconditioner preconditioner = newton_preconditioner::roe_ilu;
+  /// roe_ilu / roe_sgs: applications per preconditioning (1: each block alone; more:
+  /// defect corrections with the whole matrix, the blocks coupled through their interfaces)
+  int preconditioner_sweeps = 1;
+  /// roe_ilu / roe_sgs: the face derivatives are assembled every jacobian_lag-th Newton
+  /// step (1: every step); in between only V/dt changes and the pivots are factored again
+  int jacobian_lag = 1;
 };
 
 /// \brief What an FGMRES solve reached.
