@@ -12,6 +12,7 @@
 #include "squall/mesh/generators.hpp"
 #include "squall/mesh/sst_grid.hpp"
 #include "squall/solver/steady_solver.hpp"
+#include "naca_tiny_grid.hpp"
 
 using namespace squall;
 
@@ -28,20 +29,7 @@ struct dense_space {
   void assign(vector& y, const vector& x) const { y = x; }
 };
 
-/// A 2-block O-grid around NACA 0012 at M 0.8 (a shock on the upper side).
-euler_solver<2> airfoil(int n_around, int n_normal, steady_settings st, int order = 3) {
-  naca_ogrid_spec sp;
-  sp.n_around = n_around;
-  sp.n_normal = n_normal;
-  sp.first_cell = 0.01;
-  sp.farfield = 30.0;
-  const auto g = split_grid(naca4_ogrid(naca4::from_digits("0012"), sp), {2, 1});
-  discretisation d;
-  d.flux = flux_type::roe;
-  d.order = order;
-  d.limiter = limiter_type::van_albada;
-  return euler_solver<2>(g.blocks, g.patches, {0.8, 1.25 * M_PI / 180.0}, d, st);
-}
+using test::naca_tiny_grid;
 
 }  // namespace
 
@@ -94,7 +82,7 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
   st.nk.krylov_dim = 60;
   st.nk.max_cycles = 20;
   st.nk.preconditioner = newton_preconditioner::lusgs;  // the LU-SGS sweeps (test_roe_jacobian: the Roe ILU)
-  auto s = airfoil(12, 6, st);
+  auto s = naca_tiny_grid(12, 6, st);
   for (int it = 0; it < 40; ++it) s.iterate();  // a non-uniform state: the operator is the full one
   s.linearise();
   s.set_pseudo_time(st.cfl);

@@ -15,6 +15,7 @@
 #include "squall/mesh/generators.hpp"
 #include "squall/mesh/split.hpp"
 #include "squall/solver/steady_solver.hpp"
+#include "naca_tiny_grid.hpp"
 
 using namespace squall;
 
@@ -249,23 +250,7 @@ TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt")
   CHECK((faces() - J5).cwiseAbs().maxCoeff() > 1e-4 * J5.cwiseAbs().maxCoeff());
 }
 
-namespace {
-
-/// test_newton_krylov's tiny mesh: a 2-block O-grid around NACA 0012 at M 0.8.
-euler_solver<2> airfoil(int n_around, int n_normal, steady_settings st) {
-  naca_ogrid_spec sp;
-  sp.n_around = n_around;
-  sp.n_normal = n_normal;
-  sp.first_cell = 0.01;
-  sp.farfield = 30.0;
-  const auto g = split_grid(naca4_ogrid(naca4::from_digits("0012"), sp), {2, 1});
-  discretisation d;
-  d.flux = flux_type::roe;
-  d.limiter = limiter_type::van_albada;
-  return euler_solver<2>(g.blocks, g.patches, {0.8, 1.25 * M_PI / 180.0}, d, st);
-}
-
-}  // namespace
+using test::naca_tiny_grid;
 
 TEST_CASE("on the dense tiny-mesh check the Roe-Jacobian preconditioners need fewer Krylov steps than LU-SGS") {
   // test_newton_krylov's check: the third-order operator (V/dt + dR/dQ) of the 12 x 6-cell
@@ -276,7 +261,7 @@ TEST_CASE("on the dense tiny-mesh check the Roe-Jacobian preconditioners need fe
   st.cfl_ramp_iterations = 20;
   st.method = steady_method::newton_krylov;
   st.nk.lusgs_iterations = 1000;
-  auto s = airfoil(12, 6, st);
+  auto s = naca_tiny_grid(12, 6, st);
   for (int it = 0; it < 40; ++it) s.iterate();
   s.linearise();
   s.set_pseudo_time(st.cfl);
@@ -348,11 +333,11 @@ TEST_CASE("a Newton step whose linear solve makes no progress is the LU-SGS upda
   st.cfl = 20.0;
   st.cfl_start = 1.0;
   st.cfl_ramp_iterations = 10;
-  auto lusgs = airfoil(16, 8, st);
+  auto lusgs = naca_tiny_grid(16, 8, st);
   st.method = steady_method::newton_krylov;
   st.nk.lusgs_iterations = 30;
   st.nk.linear_tol = 1.0;
-  auto nk = airfoil(16, 8, st);
+  auto nk = naca_tiny_grid(16, 8, st);
   for (int it = 0; it < 30; ++it) {
     const double a = lusgs.iterate(), b = nk.iterate();
     REQUIRE(a == b);  // the same LU-SGS iterations before the Newton step
@@ -372,7 +357,7 @@ TEST_CASE("a Newton step whose linear solve makes no progress is the LU-SGS upda
       }
     });
   // and the update was not nothing: the step moved the state as LU-SGS does
-  auto again = airfoil(16, 8, st);
+  auto again = naca_tiny_grid(16, 8, st);
   for (int it = 0; it < 30; ++it) again.iterate();
   for (std::size_t b = 0; b < nk.blocks().size(); ++b)
     nk.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
