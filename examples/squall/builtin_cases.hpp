@@ -26,16 +26,27 @@ struct builtin_case {
 inline constexpr std::string_view default_builtin_case = "sst-m2-harmonic";
 
 namespace detail {
+/// \brief The steady start of the M 2.0 cases: LU-SGS to 6 orders (8 after 813 iterations,
+/// README "Newton-Krylov"), within its 1500 iterations.
+inline constexpr std::string_view sst_supersonic_start = "iterations = 1500\nresidual_drop = 6.0\n";
+
+/// \brief The steady start of the M 0.9 cases: LU-SGS stalls near 2 orders on this grid
+/// (README "What the stall is"), so Newton-Krylov with the roe-ilu preconditioner after
+/// 200 LU-SGS iterations, to 8 orders (29 Newton steps, session 8).
+inline constexpr std::string_view sst_subsonic_start =
+    "iterations = 1500\nresidual_drop = 8.0\nsteady_method = \"newton-krylov\"\n";
+
 /// \brief The [grid], [reference], [flow] and [numerics] tables every SST wing-body case
 /// shares: the coarse grid (`regime` " regime=subsonic" for M 0.9's), MAC units, the half
-/// model's reference area, the moment centre, alpha 2 deg at 8000 m, and the numerics.
-inline std::string sst_cruise(std::string_view regime, std::string_view mach) {
+/// model's reference area, the moment centre, alpha 2 deg at 8000 m, and the numerics, with
+/// `start` the lines of the steady method (sst_supersonic_start or sst_subsonic_start).
+inline std::string sst_cruise(std::string_view regime, std::string_view mach, std::string_view start) {
   return "[grid]\ngenerator = \"sst level=coarse" + std::string(regime) +
          "\"\nmeters_per_unit = 2.754\n\n"
          "[reference]\nlength = 1.0\narea = 0.66715              # S / 2 of the half model, in MAC^2\n"
          "moment_center = [2.9315, 0.0, 0.0]\n\n"
          "[flow]\nmach = " + std::string(mach) + "\nalpha_deg = 2.0\naltitude_m = 8000.0\n\n"
-         "[numerics]\nflux = \"modified-hllew\"\ncfl = 50.0\niterations = 1500\nresidual_drop = 6.0\n";
+         "[numerics]\nflux = \"modified-hllew\"\ncfl = 50.0\n" + std::string(start);
 }
 
 /// \brief The [unsteady], [gust], [dynamics] and [run] tables of the paper's harmonic
@@ -69,14 +80,14 @@ inline std::vector<builtin_case>& builtin_registry() {
 # in a harmonic vertical perturbation w0 = V/30, k = 0.314; rigid, plunge only; mass by
 # Eq. 11 with the paper's CL0 = 0.108; direct coupling, unsteady and quasi-steady models.
 # The geometry is an assumption (no public lines of NEXST-1): see the README.
-)toml" + detail::sst_cruise("", "2.0") + "\n" + detail::sst_harmonic_study("trim_cl = 0.108\n")});
+)toml" + detail::sst_cruise("", "2.0", detail::sst_supersonic_start) + "\n" + detail::sst_harmonic_study("trim_cl = 0.108\n")});
     c.push_back({"sst-m2-alpha-sweep",
                  "the paper's steady study on the SST-like wing-body (coarse, 30 blocks): M 2.0, alpha 0 to 3 deg, CL_alpha",
                  R"toml(# Sec. 4.1 of the seed paper, the steady part: the SST wing-body at M 2.0, 8000 m, at
 # alpha 0, 1, 2 and 3 deg (the paper: CL 0.073 at 1 deg, 0.108 at 2 deg, CL_alpha about
 # 2.0 per rad). Same grid and numerics as sst-m2-harmonic, whose steady start is the
 # 2 deg point. The geometry is an assumption (no public lines of NEXST-1): see the README.
-)toml" + detail::sst_cruise("", "2.0") + R"toml(
+)toml" + detail::sst_cruise("", "2.0", detail::sst_supersonic_start) + R"toml(
 [sweep]
 alpha_deg = [0.0, 1.0, 2.0, 3.0]
 
@@ -91,7 +102,7 @@ analysis = "alpha-sweep"
 # at M 2: w0 = V/30, k = 0.314; rigid, plunge only; direct coupling, unsteady and
 # quasi-steady models; paper's lag time t0 = 4.22. Subsonic grid: inflow 5 MAC ahead of
 # the nose, sting to 3.5 MAC behind the base, farfield 6 MAC (README, SST grid).
-)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + "\n" + detail::sst_harmonic_study("")});
+)toml" + detail::sst_cruise(" regime=subsonic", "0.9", detail::sst_subsonic_start) + "\n" + detail::sst_harmonic_study("")});
     c.push_back({"sst-m0p9-one-minus-cosine",
                  "the paper's Sec. 4.3 gust on the SST-like wing-body (subsonic grid): M 0.9, 1-cos W0 = 66 ft/s, H = 12.5 MAC, rigid",
                  R"toml(# Sec. 4.3 of the seed paper: the M 0.9, alpha 2 deg, 8000 m cruise of Sec. 4.2 (mass by
@@ -99,7 +110,7 @@ analysis = "alpha-sweep"
 # H = 12.5 chords (25 long). The front starts 1 MAC ahead of the nose tip and convects with
 # V, so the pulse crosses the airplane from the nose; rigid, plunge, direct coupling.
 # Paper: peak lift 166.7 % above cruise.
-)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + "\n" + detail::sst_one_minus_cosine_gust() + "dof = \"plunge\"\n\n[run]\nanalysis = \"unsteady\"\n"});
+)toml" + detail::sst_cruise(" regime=subsonic", "0.9", detail::sst_subsonic_start) + "\n" + detail::sst_one_minus_cosine_gust() + "dof = \"plunge\"\n\n[run]\nanalysis = \"unsteady\"\n"});
     c.push_back({"sst-m0p9-one-minus-cosine-flexible",
                  "sst-m0p9-one-minus-cosine with six elastic plate modes of the wing (Sec. 4.3, Figs. 3-4): modal, direct",
                  R"toml(# Sec. 4.3 of the seed paper, flexible: the rigid case sst-m0p9-one-minus-cosine (M 0.9,
@@ -110,7 +121,7 @@ analysis = "alpha-sweep"
 # the tip and the straight trailing edge of the cranked arrow (5.357 m^2 against 5.06),
 # solid 7075 aluminium with the wing's 3 % thickness in the NACA 4-digit form (the paper
 # used the modes of a flutter model "of rigid structure"), 2 % damping in every mode.
-)toml" + detail::sst_cruise(" regime=subsonic", "0.9") + "\n" + detail::sst_one_minus_cosine_gust() + R"toml(dof = "modal"
+)toml" + detail::sst_cruise(" regime=subsonic", "0.9", detail::sst_subsonic_start) + "\n" + detail::sst_one_minus_cosine_gust() + R"toml(dof = "modal"
 damping = 0.02
 deformation_radius = 1.0    # MAC: the grid deforms within one chord of the wall
 

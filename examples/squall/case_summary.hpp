@@ -125,7 +125,8 @@ inline void print_case_summary(const case_config& cfg, std::ostream& os) {
   if (cfg.dynamics.mass_kg)
     line("mass_kg", num(*cfg.dynamics.mass_kg));
   else
-    line("trim_cl", num(cfg.dynamics.trim_cl));
+    // not given, Eq. 11 takes the steady start's CL0 (run_unsteady.hpp), not the struct's 0.108
+    line("trim_cl", cfg.given("dynamics.trim_cl") ? num(cfg.dynamics.trim_cl) : std::string("(computed CL0)"));
   line("cl_alpha", cfg.dynamics.cl_alpha ? num(*cfg.dynamics.cl_alpha) : std::string("(computed)"));
   if (!cfg.dynamics.modes.empty()) line("modes", str(cfg.dynamics.modes.string()));
   std::string damping;

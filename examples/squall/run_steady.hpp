@@ -118,6 +118,15 @@ double complex_step_cl_alpha(const case_config& cfg, const euler_solver<Dim>& cr
   using C = std::complex<double>;
   auto s = make_solver<Dim, C>(cfg, generated_grid<Dim>{cruise.blocks(), cruise.patches()}, complex_step,
                                sensitivity_input::alpha);
+  // LU-SGS iterations also when the case's steady method is newton-krylov: from a converged
+  // real part the Newton steps' CFL (SER on the real residual, at round-off here) does not
+  // grow, each Newton step costs up to 60 complex residuals, and the imaginary part
+  // crawled (M 0.9 SST: over 30 min of CPU without reaching the drop, session 9). LU-SGS
+  // converges it at its own asymptotic rate; a linear sensitivity solve (J x = -dR/dalpha
+  // by FGMRES with complex-step products) would do better and is not written yet.
+  auto set = s.settings();
+  set.method = steady_method::lusgs;
+  s.set_settings(set);
   for (std::size_t b = 0; b < cruise.blocks().size(); ++b) {
     const auto src = cruise.q(b).raw();
     const auto dst = s.q(b).raw();

@@ -32,6 +32,10 @@ include("${CMAKE_CURRENT_LIST_DIR}/expect_status.cmake")
 
 expect(0 "sst-m0p9-harmonic.*sst-m0p9-one-minus-cosine.*sst-m0p9-one-minus-cosine-flexible" list)
 expect(0 "30 blocks, 92416 cells" check builtin:sst-m0p9-harmonic)
+# their steady start is Newton-Krylov to 8 orders (LU-SGS stalls near 2 on this grid), and
+# Eq. 11's mass comes from that start's CL0, not from a trim_cl default
+expect(0 "residual_drop = 8\n  steady_method = \"newton-krylov\"" check builtin:sst-m0p9-one-minus-cosine)
+expect(0 "trim_cl = \\(computed CL0\\)  # default" check builtin:sst-m0p9-harmonic)
 expect(0 "30 blocks, 92416 cells" check builtin:sst-m0p9-one-minus-cosine)
 expect(0 "30 blocks, 92416 cells" check builtin:sst-m0p9-one-minus-cosine-flexible)
 expect(2 "regime = transonic: expected supersonic or subsonic" grid sst regime=transonic --out bad.xyz)

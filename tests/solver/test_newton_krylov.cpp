@@ -12,6 +12,7 @@
 #include "squall/mesh/generators.hpp"
 #include "squall/mesh/sst_grid.hpp"
 #include "squall/solver/steady_solver.hpp"
+#include "dense_view.hpp"
 #include "naca_tiny_grid.hpp"
 
 using namespace squall;
@@ -87,16 +88,7 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
   s.linearise();
   s.set_pseudo_time(st.cfl);
   // the unknowns: interior cells of both blocks, every variable
-  struct unknown {
-    std::size_t b;
-    std::size_t v;
-    std::ptrdiff_t p;
-  };
-  std::vector<unknown> un;
-  for (std::size_t b = 0; b < s.blocks().size(); ++b)
-    s.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-      for (std::size_t v = 0; v < 4; ++v) un.push_back({b, v, p});
-    });
+  const auto un = test::unknowns(s);
   const int n = int(un.size());
   REQUIRE(n == 12 * 6 * 4);
   auto z = s.krylov_zero(), o = s.krylov_zero();
@@ -104,10 +96,11 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
   auto dense = [&]() {
     Eigen::MatrixXd M(n, n);
     for (int c = 0; c < n; ++c) {
-      z[un[std::size_t(c)].b](un[std::size_t(c)].v, un[std::size_t(c)].p) = 1.0;
+      const auto& e = un[std::size_t(c)];
+      z[e.b](e.v, e.p) = 1.0;
       s.apply_linearised(z, o);
-      z[un[std::size_t(c)].b](un[std::size_t(c)].v, un[std::size_t(c)].p) = 0.0;
-      for (int r = 0; r < n; ++r) M(r, c) = o[un[std::size_t(r)].b](un[std::size_t(r)].v, un[std::size_t(r)].p);
+      z[e.b](e.v, e.p) = 0.0;
+      M.col(c) = test::to_eigen<2>(un, o);
     }
     return M;
   };
@@ -120,25 +113,17 @@ TEST_CASE("the Newton step's linear solve on two blocks equals the dense solve o
   CHECK(coupling > 1e-3 * A.cwiseAbs().maxCoeff());
   auto bk = s.krylov_zero(), x = s.krylov_zero();
   Eigen::VectorXd b(n);
-  for (int r = 0; r < n; ++r) {
-    const auto& e = un[std::size_t(r)];
-    b(r) = std::sin(1.0 + 3.0 * r);  // any right-hand side
-    bk[e.b](e.v, e.p) = b(r);
-  }
+  for (int r = 0; r < n; ++r) b(r) = std::sin(1.0 + 3.0 * r);  // any right-hand side
+  test::from_eigen<2>(un, b, bk);
   const Eigen::VectorXd ref = A.partialPivLu().solve(b);
-  auto to_eigen = [&](const euler_solver<2>::krylov_vector& f) {
-    Eigen::VectorXd e(n);
-    for (int r = 0; r < n; ++r) e(r) = f[un[std::size_t(r)].b](un[std::size_t(r)].v, un[std::size_t(r)].p);
-    return e;
-  };
+  const auto to_eigen = [&](const euler_solver<2>::krylov_vector& f) { return test::to_eigen<2>(un, f); };
   SUBCASE("FGMRES over the solver's blocks with the LU-SGS preconditioner, on the dense matrix") {
     // the Krylov solve itself: the solver's vector space and preconditioner, the
     // operator the matrix (exactly linear), to the tolerance of a direct solve
     const euler_solver<2>::krylov_space sp{&s};
     std::vector<euler_solver<2>::krylov_vector> work;
     auto apply = [&](const euler_solver<2>::krylov_vector& zz, euler_solver<2>::krylov_vector& oo) {
-      const Eigen::VectorXd y = A * to_eigen(zz);
-      for (int r = 0; r < n; ++r) oo[un[std::size_t(r)].b](un[std::size_t(r)].v, un[std::size_t(r)].p) = y(r);
+      test::from_eigen<2>(un, A * to_eigen(zz), oo);
     };
     auto pre = [&](const euler_solver<2>::krylov_vector& v, euler_solver<2>::krylov_vector& zz) {
       s.precondition_linearised(v, zz);

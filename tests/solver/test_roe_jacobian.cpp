@@ -15,6 +15,7 @@
 #include "squall/mesh/generators.hpp"
 #include "squall/mesh/split.hpp"
 #include "squall/solver/steady_solver.hpp"
+#include "dense_view.hpp"
 #include "naca_tiny_grid.hpp"
 
 using namespace squall;
@@ -23,34 +24,10 @@ namespace {
 
 using cplx = std::complex<double>;
 
-/// An unknown of a dense view: block, variable, padded cell.
-struct unknown {
-  std::size_t b;
-  std::size_t v;
-  std::ptrdiff_t p;
-};
-
-template <int Dim, class Real>
-std::vector<unknown> unknowns(const euler_solver<Dim, Real>& s) {
-  std::vector<unknown> un;
-  for (std::size_t b = 0; b < s.blocks().size(); ++b)
-    s.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-      for (std::size_t v = 0; v < n_vars<Dim>; ++v) un.push_back({b, v, p});
-    });
-  return un;
-}
-
-template <int Dim>
-Eigen::VectorXd to_eigen(const std::vector<unknown>& un, const typename euler_solver<Dim>::krylov_vector& f) {
-  Eigen::VectorXd e(int(un.size()));
-  for (std::size_t r = 0; r < un.size(); ++r) e(int(r)) = f[un[r].b](un[r].v, un[r].p);
-  return e;
-}
-
-template <int Dim>
-void from_eigen(const std::vector<unknown>& un, const Eigen::VectorXd& e, typename euler_solver<Dim>::krylov_vector& f) {
-  for (std::size_t r = 0; r < un.size(); ++r) f[un[r].b](un[r].v, un[r].p) = e(int(r));
-}
+using test::unknown;
+using test::unknowns;
+using test::to_eigen;
+using test::from_eigen;
 
 /// The dense matrix of the assembled preconditioner matrix A (interfaces coupled), by columns.
 template <int Dim>

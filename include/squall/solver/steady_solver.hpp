@@ -1168,17 +1168,16 @@ class euler_solver {
   void index_by_block() {
     const std::size_t nb = m_blocks.size();
     m_block_links.assign(nb, {});
-    m_block_patches.assign(nb, {});
     for (std::size_t i = 0; i < m_links.size(); ++i) m_block_links[std::size_t(m_links[i].block)].push_back(i);
-    for (std::size_t i = 0; i < m_patches.size(); ++i) m_block_patches[std::size_t(m_patches[i].block)].push_back(i);
+    // patches by block and face, each face's in index order (a face's patches run on one thread)
+    std::vector<std::array<std::vector<std::size_t>, 2 * Dim>> by_face(nb);
+    for (std::size_t i = 0; i < m_patches.size(); ++i)
+      by_face[std::size_t(m_patches[i].block)][std::size_t(2 * m_patches[i].face.dir + m_patches[i].face.side)]
+          .push_back(i);
     m_block_patch_faces.assign(nb, {});
-    for (std::size_t b = 0; b < nb; ++b) {
-      std::array<std::vector<std::size_t>, 2 * Dim> by_face;
-      for (const std::size_t i : m_block_patches[b])
-        by_face[std::size_t(2 * m_patches[i].face.dir + m_patches[i].face.side)].push_back(i);
-      for (auto& f : by_face)
+    for (std::size_t b = 0; b < nb; ++b)
+      for (auto& f : by_face[b])
         if (!f.empty()) m_block_patch_faces[b].push_back(std::move(f));
-    }
     m_local.clear();
     for (std::size_t b = 0; b < nb; ++b)
       if (is_local(b)) m_local.push_back(b);
@@ -1242,7 +1241,7 @@ class euler_solver {
   std::vector<block<Dim, Real>> m_blocks;
   std::vector<bc_patch> m_patches;
   std::vector<halo_link> m_links;
-  std::vector<std::vector<std::size_t>> m_block_links, m_block_patches;  ///< indices by block
+  std::vector<std::vector<std::size_t>> m_block_links;  ///< link indices by block
   std::vector<std::vector<std::vector<std::size_t>>> m_block_patch_faces;  ///< patches by block and face
   std::vector<std::size_t> m_local;  ///< this rank's blocks (all when serial), in index order
   std::vector<std::size_t> m_order;  ///< positions in m_local by decreasing cell count (thread schedule)
