@@ -89,8 +89,26 @@ T van_albada_factor(const T& a, const T& b, const T& eps) {
   return squall::max(T(0.0), (T(2.0) * a * b + eps) / (a * a + b * b + eps));
 }
 
+/// \brief The van Albada correction s/4 [(1 - kappa s) d_upwind + (1 + kappa s) d_face] of
+/// Eq. (K3) with the factor s given.
+template <class T>
+T van_albada_correction(double kappa, const T& s, const T& d_up, const T& d_face) {
+  const T ks = T(kappa) * s;
+  return T(0.25) * s * ((T(1.0) - ks) * d_up + (T(1.0) + ks) * d_face);
+}
+
+/// \brief The van Albada factor of a cell along a direction from its backward and forward
+/// differences (q_i - q_{i-1}, q_{i+1} - q_i): the factor of q_l at the face ahead of the
+/// cell and of q_r at the face behind it (the same pair, so one value serves both faces;
+/// the residual computes it once per cell, residual.hpp).
+template <class T>
+T van_albada_cell_factor(const T& back, const T& fwd, const T& eps) {
+  return van_albada_factor(back, fwd, eps);
+}
+
 /// \brief One-sided kappa correction 1/4 [(1 - kappa) d_upwind + (1 + kappa) d_face] under
-/// the limiter: q_l = q0 + it (d_upwind = dm), q_r = q1 - it (d_upwind = dp).
+/// the limiter: q_l = q0 + it (d_upwind = dm), q_r = q1 - it (d_upwind = dp). (muscl_face
+/// takes van Albada's factors by cell, van_albada_cell_factor, not from here.)
 template <class T>
 T kappa_correction(limiter_type lim, double kappa, const T& d_up, const T& d_face, const T& eps) {
   switch (lim) {
@@ -102,9 +120,7 @@ T kappa_correction(limiter_type lim, double kappa, const T& d_up, const T& d_fac
                         T(1.0 + kappa) * minmod(d_face, T(b) * d_up));
     }
     case limiter_type::van_albada: {
-      const T s = van_albada_factor(d_up, d_face, eps);
-      const T ks = T(kappa) * s;
-      return T(0.25) * s * ((T(1.0) - ks) * d_up + (T(1.0) + ks) * d_face);
+      return van_albada_correction(kappa, van_albada_factor(d_up, d_face, eps), d_up, d_face);
     }
   }
   return T(0.25) * (T(1.0 - kappa) * d_up + T(1.0 + kappa) * d_face);
@@ -124,6 +140,13 @@ void muscl_face(limiter_type lim, double kappa, const T& qm1, const T& q0, const
   const T dm = q0 - qm1;
   const T d0 = q1 - q0;
   const T dp = q2 - q1;
+  if (lim == limiter_type::van_albada) {
+    // the factors of the cells q0 (pair dm, d0) and q1 (pair d0, dp), in the cells'
+    // order, so they are the bits of the residual's once-per-cell factors
+    ql = q0 + detail::van_albada_correction(kappa, detail::van_albada_cell_factor(dm, d0, eps), dm, d0);
+    qr = q1 - detail::van_albada_correction(kappa, detail::van_albada_cell_factor(d0, dp, eps), dp, d0);
+    return;
+  }
   ql = q0 + detail::kappa_correction(lim, kappa, dm, d0, eps);
   qr = q1 - detail::kappa_correction(lim, kappa, dp, d0, eps);
 }
@@ -135,6 +158,23 @@ void muscl_face(limiter_type lim, double kappa, const T& qm1, const T& q0, const
   muscl_face(lim, kappa, qm1, q0, q1, q2, ql, qr, T(1e-12) * (q0 * q0 + q1 * q1) + T(1e-30));
 }
 
+namespace detail {
+/// \brief First order (w_l = w0, w_r = w1) for the face (lane) where a reconstructed
+/// density or pressure is not positive (decided on the real part).
+template <int Dim, class T>
+void positivity_fallback(const state<T, Dim>& w0, const state<T, Dim>& w1, state<T, Dim>& wl,
+                         state<T, Dim>& wr) {
+  constexpr std::size_t p = static_cast<std::size_t>(Dim) + 1;
+  const T zero(0.0);
+  const auto ok =
+      greater(wl[0], zero) && greater(wl[p], zero) && greater(wr[0], zero) && greater(wr[p], zero);
+  for (std::size_t k = 0; k < n_vars<Dim>; ++k) {
+    wl[k] = select(ok, wl[k], w0[k]);
+    wr[k] = select(ok, wr[k], w1[k]);
+  }
+}
+}  // namespace detail
+
 /// \brief Primitive face states w_l, w_r by Eq. (K1)-(K3) variable by variable, falling
 /// back to first order (w_l = w0, w_r = w1) for the face (lane) where a reconstructed
 /// density or pressure is not positive (decided on the real part).
@@ -143,20 +183,32 @@ template <int Dim, class T>
 void muscl_face(limiter_type lim, double kappa, const state<T, Dim>& wm1, const state<T, Dim>& w0,
                 const state<T, Dim>& w1, const state<T, Dim>& w2, state<T, Dim>& wl,
                 state<T, Dim>& wr, const state<T, Dim>* eps = nullptr) {
-  constexpr std::size_t p = static_cast<std::size_t>(Dim) + 1;
   for (std::size_t k = 0; k < n_vars<Dim>; ++k) {
     if (eps)
       muscl_face(lim, kappa, wm1[k], w0[k], w1[k], w2[k], wl[k], wr[k], (*eps)[k]);
     else
       muscl_face(lim, kappa, wm1[k], w0[k], w1[k], w2[k], wl[k], wr[k]);
   }
-  const T zero(0.0);
-  const auto ok =
-      greater(wl[0], zero) && greater(wl[p], zero) && greater(wr[0], zero) && greater(wr[p], zero);
+  detail::positivity_fallback<Dim>(w0, w1, wl, wr);
+}
+
+/// \brief Van Albada face states (Eq. K3 with the positivity fallback, as the overload
+/// above) from the cells' factors given: s0 of cell w0 (van_albada_cell_factor of the pair
+/// w0 - wm1, w1 - w0), s1 of cell w1 (pair w1 - w0, w2 - w1), per variable. The bits of
+/// the overload above with limiter_type::van_albada when the factors came from the same
+/// eps.
+template <int Dim, class T>
+void muscl_face_van_albada(double kappa, const state<T, Dim>& wm1, const state<T, Dim>& w0,
+                           const state<T, Dim>& w1, const state<T, Dim>& w2, const state<T, Dim>& s0,
+                           const state<T, Dim>& s1, state<T, Dim>& wl, state<T, Dim>& wr) {
   for (std::size_t k = 0; k < n_vars<Dim>; ++k) {
-    wl[k] = select(ok, wl[k], w0[k]);
-    wr[k] = select(ok, wr[k], w1[k]);
+    const T dm = w0[k] - wm1[k];
+    const T d0 = w1[k] - w0[k];
+    const T dp = w2[k] - w1[k];
+    wl[k] = w0[k] + detail::van_albada_correction(kappa, s0[k], dm, d0);
+    wr[k] = w1[k] - detail::van_albada_correction(kappa, s1[k], dp, d0);
   }
+  detail::positivity_fallback<Dim>(w0, w1, wl, wr);
 }
 
 /// \brief Primitive face states at the order of rec: first order copies w0, w1; orders 2

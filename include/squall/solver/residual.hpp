@@ -85,14 +85,23 @@ using face_rates = std::array<std::vector<Real>, Dim>;
 /// state, written once over T (double, xsimd batch, complex). (GCC keeps
 /// detail::decompose and kappa_correction out of line here; [[gnu::flatten]] inlining
 /// them was measured, bench/README.md session 5, and gained nothing beyond the noise.)
+///
+/// fac0, fac1 (van Albada at order 2 or 3 only; both or neither): the van Albada factors
+/// of the cells p - s and p along d (van_albada_cell_factors), so a cell's factor,
+/// shared by its two faces along d, is computed once; the states have the bits of the
+/// path without them.
 template <class T, int Dim, class Real>
 void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
                      const cell_field<Real, n_vars<Dim>>& w, int d, std::ptrdiff_t p,
-                     const discretisation& disc, const Real* sdot, state<T, Dim>& f, T& lam) {
+                     const discretisation& disc, const Real* sdot, state<T, Dim>& f, T& lam,
+                     const state<T, Dim>* fac0 = nullptr, const state<T, Dim>* fac1 = nullptr) {
   const std::ptrdiff_t s = B.stride(d);
   const auto wm1 = load_cells<T>(w, p - s), w0 = load_cells<T>(w, p);
   state<T, Dim> wl = wm1, wr = w0;
-  if (disc.order != 1) {
+  if (fac0) {
+    muscl_face_van_albada<Dim>(disc.kappa(), load_cells<T>(w, p - 2 * s), wm1, w0,
+                               load_cells<T>(w, p + s), *fac0, *fac1, wl, wr);
+  } else if (disc.order != 1) {
     // primitive variables are already scaled by rho_inf and V_inf (p by rho_inf V_inf^2)
     state<T, Dim> eps;
     for (auto& e : eps) e = T(disc.limiter_eps);
@@ -104,6 +113,20 @@ void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
   const T sd = sdot ? simd_load<T>(sdot + p) : T(0.0);
   f = numerical_flux<Dim>(disc.flux, gas, wl, wr, S, sd, disc.entropy_fix, disc.low_mach_fix);
   lam = gas.max_wave_speed_w<Dim>(T(0.5) * (wm1 + w0), S, sd);
+}
+
+/// \brief Van Albada factors (detail::van_albada_cell_factor, eps = disc.limiter_eps as
+/// face_flux_batch's) of lanes_v<T> consecutive cells from padded index p along the
+/// direction of stride s, per variable.
+template <class T, int Dim, class Real>
+state<T, Dim> van_albada_cell_factors(const cell_field<Real, n_vars<Dim>>& w, std::ptrdiff_t p,
+                                      std::ptrdiff_t s, const discretisation& disc) {
+  const auto wb = load_cells<T>(w, p - s), wc = load_cells<T>(w, p), wf = load_cells<T>(w, p + s);
+  const T eps(disc.limiter_eps);
+  state<T, Dim> fac;
+  for (std::size_t v = 0; v < n_vars<Dim>; ++v)
+    fac[v] = detail::van_albada_cell_factor(wc[v] - wb[v], wf[v] - wc[v], eps);
+  return fac;
 }
 
 /// \brief R = sum of outward fluxes of every interior cell; lam[d] = spectral radius
@@ -118,6 +141,13 @@ void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
 /// The rows along i come first and set every interior cell's R (0 - F(i - 1/2), the
 /// bits of adding to a zeroed R), so R is not zeroed in a pass of its own; its halos
 /// are never written (they keep the zeros of the field's construction).
+///
+/// With van Albada (order 2 or 3) each cell's limiter factor along d is computed once
+/// and serves both its faces along d (halving the limiter's divisions; same bits): along
+/// i for a row's cells -1 .. n before its faces; along j and k each row of faces
+/// computes the factors of its upper cells and keeps them for the next row of faces
+/// (a row buffer along j, a plane along k), the first row of a slab also those of its
+/// lower cells.
 template <int Dim, class Real>
 void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
                        const cell_field<Real, n_vars<Dim>>& w, const discretisation& disc,
@@ -135,7 +165,18 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
   // n_e). So every cell takes the same terms in the same order as in the serial loop
   // (one slab), and the bits do not depend on the thread count; a boundary face's
   // flux is computed twice, by the same code from the same states.
+  const bool va = disc.order != 1 && disc.limiter == limiter_type::van_albada;
   parallel_parts(B.n(e), B.n_interior(), [&](int lo, int hi) {
+    // van Albada factors (per thread, every entry written before it is read): along i
+    // of a row's cells -1 .. n0 (variable v's at v (n0 + 2) + i + 1); along j and k of
+    // the lower cells of the current row of faces (slot 0 along j, slot j along k; slot
+    // q's variable v at (q N + v) n0 + i)
+    thread_local std::vector<Real> fac_row, fac_lower;
+    const int n0 = B.n(0);
+    if (va) {
+      fac_row.resize(N * std::size_t(n0 + 2));
+      fac_lower.resize(N * std::size_t(n0) * std::size_t(Dim == 3 ? B.n(1) : 1));
+    }
     for (int d = 0; d < Dim; ++d) {
       const std::ptrdiff_t s = B.stride(d);
       const int nd = B.n(d);
@@ -156,12 +197,48 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
           const auto rf = [&](std::size_t v, int i) -> Real* {
             return row.data() + v * std::size_t(i1 - i0 + 1) + (i - i0);
           };
+          const std::size_t slot = d == 1 ? 0 : std::size_t(j);
+          const auto lower = [&](std::size_t v, int i) -> Real* {
+            return fac_lower.data() + (slot * N + v) * std::size_t(n0) + std::size_t(i);
+          };
+          const auto rowf = [&](std::size_t v, int i) -> Real* {  // cell i's (i >= -1)
+            return fac_row.data() + v * std::size_t(n0 + 2) + std::size_t(i + 1);
+          };
+          if (va && d == 0)
+            for_each_batch<Real>(-1, n0 + 1, [&](auto tag, int i) {
+              using T = decltype(tag);
+              const auto fc = van_albada_cell_factors<T, Dim>(w, p0 + i, s, disc);
+              for (std::size_t v = 0; v < N; ++v) simd_store(rowf(v, i), fc[v]);
+            });
+          if (va && d != 0 && (d == 1 ? j == j0 : k == k0))  // a slab's first row: its lower cells'
+            for_each_batch<Real>(0, n0, [&](auto tag, int i) {
+              using T = decltype(tag);
+              const auto fc = van_albada_cell_factors<T, Dim>(w, p0 + i - s, s, disc);
+              for (std::size_t v = 0; v < N; ++v) simd_store(lower(v, i), fc[v]);
+            });
           for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
             using T = decltype(tag);
             const std::ptrdiff_t p = p0 + i;
             state<T, Dim> f;
             T lm;
-            face_flux_batch<T, Dim>(gas, B, w, d, p, disc, sd, f, lm);
+            if (va) {
+              state<T, Dim> f0, f1;
+              if (d == 0) {
+                for (std::size_t v = 0; v < N; ++v) {
+                  f0[v] = simd_load<T>(rowf(v, i - 1));
+                  f1[v] = simd_load<T>(rowf(v, i));
+                }
+              } else {
+                f1 = van_albada_cell_factors<T, Dim>(w, p, s, disc);
+                for (std::size_t v = 0; v < N; ++v) {
+                  f0[v] = simd_load<T>(lower(v, i));
+                  simd_store(lower(v, i), f1[v]);  // the next row's lower cells
+                }
+              }
+              face_flux_batch<T, Dim>(gas, B, w, d, p, disc, sd, f, lm, &f0, &f1);
+            } else {
+              face_flux_batch<T, Dim>(gas, B, w, d, p, disc, sd, f, lm);
+            }
             if (own_face) simd_store(lam[d].data() + p, lm);
             if (d == 0) {
               for (std::size_t v = 0; v < N; ++v) simd_store(rf(v, i), f[v]);
