@@ -10,6 +10,7 @@
 /// terms in the same order as in the plain triple loop: the results equal the serial
 /// ones bit for bit, whatever the thread count.
 
+#include <algorithm>
 #include <cstddef>
 
 #include "squall/core/parallel.hpp"
@@ -38,6 +39,38 @@ void for_each_face_lines(const block<Dim, Real>& B, int d, F&& f) {
     for (int k = lo[2]; k < hi[2]; ++k)
       for (int j = lo[1]; j < hi[1]; ++j)
         for (int i = lo[0]; i < hi[0]; ++i) f(i, j, k, B.idx(i, j, k));
+  });
+}
+
+/// \brief The faces d - 1/2 of block B by rows along i (the contiguous direction, for
+/// batches): f(j, k, i0, i1) for the faces i0 <= i < i1 of row (j, k), in the order and
+/// on the threads of for_each_face_lines, so a cell takes its terms in the serial order.
+/// Where the threads run over i (2D, faces along j) a row is split at multiples of
+/// align, so the batches within a row stay those of the serial loop. (Used by the
+/// thin-layer viscous residual for d != 0, viscous.hpp.)
+template <int Dim, class Real, class F>
+void for_each_face_row(const block<Dim, Real>& B, int d, int align, F&& f) {
+  const int end[3] = {B.n(0) + (d == 0), B.n(1) + (d == 1), Dim == 3 ? B.n(2) + (d == 2) : 1};
+  const int e = Dim == 3 ? (d == 2 ? 1 : 2) : (d == 1 ? 0 : 1);
+  if (!worth_threads(B.n_interior())) {
+    for (int k = 0; k < end[2]; ++k)
+      for (int j = 0; j < end[1]; ++j) f(j, k, 0, end[0]);
+    return;
+  }
+  if (e == 0) {  // 2D faces along j: rows depend on each other, chunks of i do not
+    const int chunk = ((std::max(64, align) + align - 1) / align) * align;
+    parallel_for(std::size_t((end[0] + chunk - 1) / chunk), [&](std::size_t m) {
+      const int i0 = int(m) * chunk, i1 = std::min(end[0], i0 + chunk);
+      for (int j = 0; j < end[1]; ++j) f(j, 0, i0, i1);
+    });
+    return;
+  }
+  parallel_for(std::size_t(end[e]), [&](std::size_t m) {
+    int lo[3] = {0, 0, 0}, hi[3] = {end[0], end[1], end[2]};
+    lo[e] = int(m);
+    hi[e] = int(m) + 1;
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j) f(j, k, 0, end[0]);
   });
 }
 

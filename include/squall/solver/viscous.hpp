@@ -11,7 +11,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "squall/core/simd_access.hpp"
 #include "squall/mesh/face_lines.hpp"
+#include "squall/solver/field.hpp"
 #include "squall/solver/viscous_flux.hpp"
 #include "squall/solver/viscous_full.hpp"
 #include "squall/turbulence/baldwin_lomax.hpp"
@@ -42,7 +44,37 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
     if (!on[d]) continue;
     const std::ptrdiff_t s = B.stride(d);
     const int nd = B.n(d);
-    // same face loop as inviscid_residual, by lines across d on the threads
+    if (d != 0) {
+      // faces along j or k: rows along i in xsimd batches (one kernel over T, as the
+      // inviscid residual: batch for double, lane by lane for the tail and complex);
+      // a row's faces add to distinct cells, and each cell takes its two terms in the
+      // order of the line loop below (face d - 1/2 before d + 1/2)
+      using B_t = simd_t<Real>;
+      for_each_face_row(B, d, int(lanes_v<B_t>), [&](int j, int k, int i0, int i1) {
+        const std::ptrdiff_t p0 = B.idx(0, j, k);
+        const int id = d == 1 ? j : k;
+        for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
+          using T = decltype(tag);
+          const std::ptrdiff_t p = p0 + i;
+          const T zero(0.0);
+          vec<T, Dim> S;
+          for (int e = 0; e < Dim; ++e) S[e] = simd_load<T>(B.face_component(d, e).data() + p);
+          const T vol = T(0.5) * (simd_load<T>(B.volume().data() + p - s) + simd_load<T>(B.volume().data() + p));
+          const auto f = thin_layer_flux<Dim>(c, load_cells<T>(w, p - s), load_cells<T>(w, p),
+                                              mut ? simd_load<T>(mut->data() + p - s) : zero,
+                                              mut ? simd_load<T>(mut->data() + p) : zero, S, vol);
+          if (id > 0)
+            for (std::size_t v = 0; v < n_vars<Dim>; ++v)
+              simd_store(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) - f.flux[v]);
+          if (id < nd)
+            for (std::size_t v = 0; v < n_vars<Dim>; ++v)
+              simd_store(r.data(v) + p, simd_load<T>(r.data(v) + p) + f.flux[v]);
+          simd_store(lam[d].data() + p, simd_load<T>(lam[d].data() + p) + T(2.0) * f.nu);
+        });
+      });
+      continue;
+    }
+    // faces along i (neighbours share a cell): one at a time, by lines across d on the threads
     for_each_face_lines(B, d, [&](int i, int j, int k, std::ptrdiff_t p) {
       const int id = d == 0 ? i : d == 1 ? j : k;
       const Real zero(0.0);
