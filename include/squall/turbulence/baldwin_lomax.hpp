@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "squall/core/scalar.hpp"
+#include "squall/core/simd_access.hpp"
 #include "squall/core/small_vector.hpp"
 #include "squall/gas/ideal_gas.hpp"
 #include "squall/mesh/block.hpp"
@@ -220,35 +221,44 @@ void claim(std::vector<double>& dist, std::vector<Real>& mut, std::size_t c, dou
 
 /// \brief Vorticity magnitude at the interior cell centres of B (padded storage) from
 /// Green-Gauss gradients with face means of the velocity; w's halos must be filled.
+/// Rows along i in xsimd batches (one kernel over T: batch for double, lane by lane for
+/// the tail and complex).
 template <int Dim, class Real>
 void vorticity_magnitude(const block<Dim, Real>& B, const cell_field<Real, n_vars<Dim>>& w,
                          std::vector<Real>& om) {
   om.assign(B.n_padded(), Real(0.0));
   const int nk = Dim == 3 ? B.n(2) : 1;
   for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < B.n(1); ++j)
-      for (int i = 0; i < B.n(0); ++i) {
-        const std::ptrdiff_t p = B.idx(i, j, k);
+    for (int j = 0; j < B.n(1); ++j) {
+      const std::ptrdiff_t p0 = B.idx(0, j, k);
+      for_each_batch<Real>(0, B.n(0), [&](auto tag, int i) {
+        using T = decltype(tag);
+        const std::ptrdiff_t p = p0 + i;
         // g[a][b] = d u_a / d x_b
-        std::array<std::array<Real, 3>, 3> g{};
-        for (auto& row : g) row.fill(Real(0.0));
+        std::array<std::array<T, 3>, 3> g;
+        for (auto& row : g) row.fill(T(0.0));
         for (int d = 0; d < Dim; ++d) {
           const std::ptrdiff_t s = B.stride(d);
           for (int a = 0; a < Dim; ++a) {
-            const Real ulo = Real(0.5) * (w(1 + a, p - s) + w(1 + a, p));
-            const Real uhi = Real(0.5) * (w(1 + a, p) + w(1 + a, p + s));
-            for (int b = 0; b < Dim; ++b)
-              g[a][b] += uhi * B.face(d, b, p + s) - ulo * B.face(d, b, p);
+            const Real* u = w.data(std::size_t(1 + a));
+            const T uc = simd_load<T>(u + p);
+            const T ulo = T(0.5) * (simd_load<T>(u + p - s) + uc);
+            const T uhi = T(0.5) * (uc + simd_load<T>(u + p + s));
+            for (int b = 0; b < Dim; ++b) {
+              const Real* S = B.face_component(d, b).data();
+              g[a][b] += uhi * simd_load<T>(S + p + s) - ulo * simd_load<T>(S + p);
+            }
           }
         }
-        const Real inv = Real(1.0) / B.volume(p);
+        const T inv = T(1.0) / simd_load<T>(B.volume().data() + p);
         if constexpr (Dim == 2) {
-          om[p] = abs((g[1][0] - g[0][1]) * inv);
+          simd_store(om.data() + p, T(abs((g[1][0] - g[0][1]) * inv)));
         } else {
-          const Real o0 = g[2][1] - g[1][2], o1 = g[0][2] - g[2][0], o2 = g[1][0] - g[0][1];
-          om[p] = sqrt(o0 * o0 + o1 * o1 + o2 * o2) * inv;
+          const T o0 = g[2][1] - g[1][2], o1 = g[0][2] - g[2][0], o2 = g[1][0] - g[0][1];
+          simd_store(om.data() + p, T(sqrt(o0 * o0 + o1 * o1 + o2 * o2) * inv));
         }
-      }
+      });
+    }
 }
 
 /// \brief Baldwin-Lomax eddy viscosity mu_t (padded, halos included) of block B from
