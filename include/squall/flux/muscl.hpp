@@ -142,7 +142,7 @@ void muscl_face(limiter_type lim, double kappa, const T& qm1, const T& q0, const
   const T dp = q2 - q1;
   if (lim == limiter_type::van_albada) {
     // the factors of the cells q0 (pair dm, d0) and q1 (pair d0, dp), in the cells'
-    // order, so they are the bits of the residual's once-per-cell factors
+    // order as the residual's once-per-cell factors (van_albada_cell_factor)
     ql = q0 + detail::van_albada_correction(kappa, detail::van_albada_cell_factor(dm, d0, eps), dm, d0);
     qr = q1 - detail::van_albada_correction(kappa, detail::van_albada_cell_factor(d0, dp, eps), dp, d0);
     return;
@@ -194,9 +194,9 @@ void muscl_face(limiter_type lim, double kappa, const state<T, Dim>& wm1, const 
 
 /// \brief Van Albada face states (Eq. K3 with the positivity fallback, as the overload
 /// above) from the cells' factors given: s0 of cell w0 (van_albada_cell_factor of the pair
-/// w0 - wm1, w1 - w0), s1 of cell w1 (pair w1 - w0, w2 - w1), per variable. The bits of
-/// the overload above with limiter_type::van_albada when the factors came from the same
-/// eps.
+/// w0 - wm1, w1 - w0), s1 of cell w1 (pair w1 - w0, w2 - w1), per variable: the values
+/// of the overload above with limiter_type::van_albada and the same eps (to rounding:
+/// where GCC contracts the factor's products into FMAs depends on the context).
 template <int Dim, class T>
 void muscl_face_van_albada(double kappa, const state<T, Dim>& wm1, const state<T, Dim>& w0,
                            const state<T, Dim>& w1, const state<T, Dim>& w2, const state<T, Dim>& s0,

@@ -88,8 +88,9 @@ using face_rates = std::array<std::vector<Real>, Dim>;
 ///
 /// fac0, fac1 (van Albada at order 2 or 3 only; both or neither): the van Albada factors
 /// of the cells p - s and p along d (van_albada_cell_factors), so a cell's factor,
-/// shared by its two faces along d, is computed once; the states have the bits of the
-/// path without them.
+/// shared by its two faces along d, is computed once; the same formula as the path
+/// without them, which may round the factor differently in the last place (GCC's FMA
+/// contraction depends on the context), by rounding only.
 template <class T, int Dim, class Real>
 void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
                      const cell_field<Real, n_vars<Dim>>& w, int d, std::ptrdiff_t p,
@@ -143,7 +144,8 @@ state<T, Dim> van_albada_cell_factors(const cell_field<Real, n_vars<Dim>>& w, st
 /// are never written (they keep the zeros of the field's construction).
 ///
 /// With van Albada (order 2 or 3) each cell's limiter factor along d is computed once
-/// and serves both its faces along d (halving the limiter's divisions; same bits): along
+/// and serves both its faces along d (halving the limiter's divisions; the bits do not
+/// depend on the thread count: every factor comes from van_albada_cell_factors): along
 /// i for a row's cells -1 .. n before its faces; along j and k each row of faces
 /// computes the factors of its upper cells and keeps them for the next row of faces
 /// (a row buffer along j, a plane along k), the first row of a slab also those of its
