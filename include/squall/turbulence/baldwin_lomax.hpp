@@ -280,7 +280,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   thread_local std::vector<Real> om;
   vorticity_magnitude<Dim>(B, w, om);
   const auto n = B.n_cells();
-  std::vector<Real> y, F, rho, speed, damp;
+  std::vector<Real> y, F, rho, speed2, damp;
   std::vector<std::ptrdiff_t> cells;
   for (const auto& p : walls) {
     const int d = p.face.dir;
@@ -306,7 +306,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
       y.clear();
       F.clear();
       rho.clear();
-      speed.clear();
+      speed2.clear();
       cells.clear();
       for (int m = 0; m < nline; ++m) {
         std::array<int, 3> cm = c;
@@ -319,22 +319,25 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         rho.push_back(w(0, pm));
         Real sp(0.0);
         for (int e = 0; e < Dim; ++e) sp += (w(1 + e, pm) - uw[e]) * (w(1 + e, pm) - uw[e]);
-        speed.push_back(sqrt(sp));
+        speed2.push_back(sp);
         cells.push_back(pm);
       }
       const Real mu_w = mu(w1);
       const Real tau_w = mu_w * sqrt(dot(du, du)) / y[0];
       const Real yplus_scale = sqrt(w1[0] * tau_w) / mu_w;  // y+ = y sqrt(rho_w tau_w) / mu_w
-      // F(y), its maximum and the largest speed
+      // F(y), its maximum and the largest speed: the square root of the largest square
+      // (sqrt is monotone: the bits of the largest root; a complex step takes the first
+      // of equal real parts of the squares, not of the roots)
       std::size_t m_max = 0;
-      Real u_dif = speed[0];
+      Real u2_dif = speed2[0];
       damp.resize(y.size());
       for (std::size_t m = 0; m < y.size(); ++m) {
         damp[m] = Real(1.0) - detail::bl::exp_(-y[m] * yplus_scale / Real(k.a_plus));
         F.push_back(y[m] * om[cells[m]] * damp[m]);
         if (greater(F[m], F[m_max])) m_max = m;
-        u_dif = max(u_dif, speed[m]);
+        u2_dif = max(u2_dif, speed2[m]);
       }
+      const Real u_dif = sqrt(u2_dif);
       const auto [y_max, f_max] = detail::bl::peak(y, F, m_max);
       if (!(to_double(f_max) > 0.0)) {  // no shear on this line: mu_t 0 where it is nearest
         for (std::size_t m = 0; m < y.size(); ++m)
