@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "squall/core/scalar.hpp"
+#include "squall/core/simd_access.hpp"
 #include "squall/core/small_vector.hpp"
 #include "squall/gas/ideal_gas.hpp"
 #include "squall/mesh/block.hpp"
@@ -220,35 +221,44 @@ void claim(std::vector<double>& dist, std::vector<Real>& mut, std::size_t c, dou
 
 /// \brief Vorticity magnitude at the interior cell centres of B (padded storage) from
 /// Green-Gauss gradients with face means of the velocity; w's halos must be filled.
+/// Rows along i in xsimd batches (one kernel over T: batch for double, lane by lane for
+/// the tail and complex).
 template <int Dim, class Real>
 void vorticity_magnitude(const block<Dim, Real>& B, const cell_field<Real, n_vars<Dim>>& w,
                          std::vector<Real>& om) {
   om.assign(B.n_padded(), Real(0.0));
   const int nk = Dim == 3 ? B.n(2) : 1;
   for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < B.n(1); ++j)
-      for (int i = 0; i < B.n(0); ++i) {
-        const std::ptrdiff_t p = B.idx(i, j, k);
+    for (int j = 0; j < B.n(1); ++j) {
+      const std::ptrdiff_t p0 = B.idx(0, j, k);
+      for_each_batch<Real>(0, B.n(0), [&](auto tag, int i) {
+        using T = decltype(tag);
+        const std::ptrdiff_t p = p0 + i;
         // g[a][b] = d u_a / d x_b
-        std::array<std::array<Real, 3>, 3> g{};
-        for (auto& row : g) row.fill(Real(0.0));
+        std::array<std::array<T, 3>, 3> g;
+        for (auto& row : g) row.fill(T(0.0));
         for (int d = 0; d < Dim; ++d) {
           const std::ptrdiff_t s = B.stride(d);
           for (int a = 0; a < Dim; ++a) {
-            const Real ulo = Real(0.5) * (w(1 + a, p - s) + w(1 + a, p));
-            const Real uhi = Real(0.5) * (w(1 + a, p) + w(1 + a, p + s));
-            for (int b = 0; b < Dim; ++b)
-              g[a][b] += uhi * B.face(d, b, p + s) - ulo * B.face(d, b, p);
+            const Real* u = w.data(std::size_t(1 + a));
+            const T uc = simd_load<T>(u + p);
+            const T ulo = T(0.5) * (simd_load<T>(u + p - s) + uc);
+            const T uhi = T(0.5) * (uc + simd_load<T>(u + p + s));
+            for (int b = 0; b < Dim; ++b) {
+              const Real* S = B.face_component(d, b).data();
+              g[a][b] += uhi * simd_load<T>(S + p + s) - ulo * simd_load<T>(S + p);
+            }
           }
         }
-        const Real inv = Real(1.0) / B.volume(p);
+        const T inv = T(1.0) / simd_load<T>(B.volume().data() + p);
         if constexpr (Dim == 2) {
-          om[p] = abs((g[1][0] - g[0][1]) * inv);
+          simd_store(om.data() + p, T(abs((g[1][0] - g[0][1]) * inv)));
         } else {
-          const Real o0 = g[2][1] - g[1][2], o1 = g[0][2] - g[2][0], o2 = g[1][0] - g[0][1];
-          om[p] = sqrt(o0 * o0 + o1 * o1 + o2 * o2) * inv;
+          const T o0 = g[2][1] - g[1][2], o1 = g[0][2] - g[2][0], o2 = g[1][0] - g[0][1];
+          simd_store(om.data() + p, T(sqrt(o0 * o0 + o1 * o1 + o2 * o2) * inv));
         }
-      }
+      });
+    }
 }
 
 /// \brief Baldwin-Lomax eddy viscosity mu_t (padded, halos included) of block B from
@@ -270,7 +280,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   thread_local std::vector<Real> om;
   vorticity_magnitude<Dim>(B, w, om);
   const auto n = B.n_cells();
-  std::vector<Real> y, F, rho, speed, damp;
+  std::vector<Real> y, F, rho, speed2, damp;
   std::vector<std::ptrdiff_t> cells;
   for (const auto& p : walls) {
     const int d = p.face.dir;
@@ -296,7 +306,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
       y.clear();
       F.clear();
       rho.clear();
-      speed.clear();
+      speed2.clear();
       cells.clear();
       for (int m = 0; m < nline; ++m) {
         std::array<int, 3> cm = c;
@@ -309,22 +319,25 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
         rho.push_back(w(0, pm));
         Real sp(0.0);
         for (int e = 0; e < Dim; ++e) sp += (w(1 + e, pm) - uw[e]) * (w(1 + e, pm) - uw[e]);
-        speed.push_back(sqrt(sp));
+        speed2.push_back(sp);
         cells.push_back(pm);
       }
       const Real mu_w = mu(w1);
       const Real tau_w = mu_w * sqrt(dot(du, du)) / y[0];
       const Real yplus_scale = sqrt(w1[0] * tau_w) / mu_w;  // y+ = y sqrt(rho_w tau_w) / mu_w
-      // F(y), its maximum and the largest speed
+      // F(y), its maximum and the largest speed: the square root of the largest square
+      // (sqrt is monotone: the bits of the largest root; a complex step takes the first
+      // of equal real parts of the squares, not of the roots)
       std::size_t m_max = 0;
-      Real u_dif = speed[0];
+      Real u2_dif = speed2[0];
       damp.resize(y.size());
       for (std::size_t m = 0; m < y.size(); ++m) {
         damp[m] = Real(1.0) - detail::bl::exp_(-y[m] * yplus_scale / Real(k.a_plus));
         F.push_back(y[m] * om[cells[m]] * damp[m]);
         if (greater(F[m], F[m_max])) m_max = m;
-        u_dif = max(u_dif, speed[m]);
+        u2_dif = max(u2_dif, speed2[m]);
       }
+      const Real u_dif = sqrt(u2_dif);
       const auto [y_max, f_max] = detail::bl::peak(y, F, m_max);
       if (!(to_double(f_max) > 0.0)) {  // no shear on this line: mu_t 0 where it is nearest
         for (std::size_t m = 0; m < y.size(); ++m)
