@@ -26,6 +26,20 @@
 #include <omp.h>
 #endif
 
+/// \brief Placed after a lambda's parameter list: its call operator is compiled once (not
+/// inlined, and with GCC not cloned for constant arguments), so the serial path and every
+/// thread of a parallel one run the same machine code. Floating-point contraction (FMA)
+/// is chosen per compiled copy: two copies of one kernel may round differently in the
+/// last bit (a complex product's imaginary part has two products to fuse), and then a
+/// result would depend on the thread count.
+#if defined(__GNUC__) && !defined(__clang__)
+#define SQUALL_ONE_COPY __attribute__((noinline, noclone))
+#elif defined(__GNUC__)
+#define SQUALL_ONE_COPY __attribute__((noinline))
+#else
+#define SQUALL_ONE_COPY
+#endif
+
 namespace squall {
 
 /// \brief Whether this translation unit was compiled with OpenMP.

@@ -112,17 +112,17 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     return sdot ? simd_load<T>((*sdot)[d].data() + pf) : T(0.0);
   };
   // The operands a line reads from memory not touched by the line before it, for the
-  // line the serial order sweeps next (forward: j + 1, or the next plane's first; backward:
-  // j - 1, or the plane below's last): its own cells' q, dq and rhs, its face vectors and
-  // radii (and D's), q and dq of its k-neighbours; issue(m) prefetches the m-th of
-  // count cache lines. Only a hint: on the hyperplane order of several threads the
-  // next line is another's (no effect on the results).
+  // line its thread sweeps next in its lines j0 <= j < j1 of each plane (forward: j + 1,
+  // or the next plane's j0; backward: j - 1, or the plane below's j1 - 1): its own
+  // cells' q, dq and rhs, its face vectors and radii (and D's), q and dq of its
+  // k-neighbours; issue(m) prefetches the m-th of count cache lines. Only a hint (no
+  // effect on the results).
   static_assert(5 * N + 4 * Dim + Dim <= detail::prefetch_list::max_streams);
-  const auto prefetch_next = [&](int j, int k, bool forward) {
+  const auto prefetch_next = [&](int j, int k, bool forward, int j0, int j1) {
     detail::prefetch_list L;
     int jn = forward ? j + 1 : j - 1, kn = k;  // (two lines ahead: slower, bench/README.md session 8)
-    if (jn == nj || jn < 0) {
-      jn = forward ? 0 : nj - 1;
+    if (jn == j1 || jn < j0) {
+      jn = forward ? j0 : j1 - 1;
       kn = forward ? k + 1 : k - 1;
     }
     if (kn < 0 || kn >= nk) return L;
@@ -154,7 +154,9 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // neighbours, acc = rhs + sum 1/2 (dF_nb(S) + lam dq_nb), dq = acc / D; backward
   // (upper) sweep with the upper neighbours, acc = sum 1/2 (dF_nb(S) - lam dq_nb),
   // dq -= acc / D. Face of the lower neighbour: the cell's own; of the upper: the neighbour's.
-  const auto line = [&](int j, int k, bool forward) {
+  // (one compiled copy for the serial and the pipelined sweeps: the same bits on any
+  // thread count, whatever the compiler would inline; a call per line costs nothing)
+  const auto line = [&](int j, int k, bool forward, int j0, int j1) SQUALL_ONE_COPY {
     // per cell of the line: a, F(q_nb).S of the i-neighbour, h = phi/(2D), h lambda_i
     thread_local std::vector<Real> buf;
     buf.resize((2 * N + 2) * std::size_t(ni));
@@ -213,7 +215,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     // touches only what the batched pass just brought in, so meanwhile the next line's
     // operands are prefetched (without it the batched pass waits on their loads:
     // bench/README.md, session 8). dq_{i-1} is carried in registers.
-    const auto pf = prefetch_next(j, k, forward);
+    const auto pf = prefetch_next(j, k, forward, j0, j1);
     const std::type_identity<Real> t;
     std::size_t pi = 0;  // the prefetches issued so far
     // the line's first cell has no i-neighbour: dq = a
@@ -255,12 +257,12 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       try {
         for (int k = 0; k < nk; ++k) {
           if (t > 0) done.wait(t - 1, k + 1);
-          for (int j = j0; j < j1; ++j) line(j, k, true);
+          for (int j = j0; j < j1; ++j) line(j, k, true, j0, j1);
           done.publish(t, k + 1);
         }
         for (int k = nk - 1; k >= 0; --k) {
           if (t < n - 1) done.wait(t + 1, 2 * nk - k);
-          for (int j = j1 - 1; j >= j0; --j) line(j, k, false);
+          for (int j = j1 - 1; j >= j0; --j) line(j, k, false, j0, j1);
           done.publish(t, 2 * nk - k);
         }
       } catch (...) {
@@ -271,9 +273,9 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     return;
   }
   for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j) line(j, k, true);
+    for (int j = 0; j < nj; ++j) line(j, k, true, 0, nj);
   for (int k = nk - 1; k >= 0; --k)
-    for (int j = nj - 1; j >= 0; --j) line(j, k, false);
+    for (int j = nj - 1; j >= 0; --j) line(j, k, false, 0, nj);
 }
 
 }  // namespace squall
