@@ -106,27 +106,104 @@ struct steady_point {
   std::size_t cells = 0, blocks = 0;
 };
 
+/// \brief dCL/dalpha (per radian) at the converged real state of `cruise` by the linear
+/// sensitivity problem, for cases whose steady method is newton-krylov. With Q0 the real
+/// solution and the complex solver at alpha + i h,
+///   F(x) = Im R(Q0 + i h x) / h = (dR/dQ) x + dR/dalpha
+/// exactly (complex step: no difference error, Squire & Trapp 1998), so x = dQ/dalpha
+/// solves F(x) = 0. It is reached by pseudo-transient defect correction, x += M^-1 (-F(x)),
+/// with M^-1 the real solver's own Newton step at Q0 (FGMRES on V/dt + dR/dQ, its
+/// difference products and the roe-ilu preconditioner; the CFL by SER on |F| from cfl to
+/// cfl_max): F is evaluated exactly in every outer step, so the inexact M only slows the
+/// convergence, it does not bias the result. Then CL_alpha = Im CL(Q0 + i h x) / h (the
+/// explicit dependence of the lift direction on alpha included). Ends when |F| has fallen
+/// residual_drop orders, or after `iterations` outer steps with a warning. Leaves `cruise`
+/// at Q0 with its residual and primitive variables of Q0, as its last steady iteration did.
+template <int Dim>
+double sensitivity_cl_alpha(const case_config& cfg, euler_solver<Dim>& cruise, std::ostream& log) {
+  using C = std::complex<double>;
+  constexpr std::size_t N = n_vars<Dim>;
+  const double h = complex_step;
+  const auto& nk = cfg.numerics.newton;
+  auto cs = make_solver<Dim, C>(cfg, generated_grid<Dim>{cruise.blocks(), cruise.patches()}, h,
+                                sensitivity_input::alpha);
+  const std::size_t nb = cruise.blocks().size();
+  std::vector<typename euler_solver<Dim>::field_type> q0(nb);
+  for (std::size_t b = 0; b < nb; ++b) q0[b] = cruise.q(b);
+  auto x = cruise.krylov_zero(), f = cruise.krylov_zero(), rhs = cruise.krylov_zero(), dx = cruise.krylov_zero();
+  const double unknowns = double(cruise.n_cells() * N);
+  // f = F(x); returns its RMS
+  const auto evaluate = [&] {
+    for (std::size_t b = 0; b < nb; ++b)
+      cs.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) cs.q(b)(v, p) = C(q0[b](v, p), h * x[b](v, p));
+      });
+    cs.residual();
+    for (std::size_t b = 0; b < nb; ++b)
+      cs.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+        for (std::size_t v = 0; v < N; ++v) f[b](v, p) = cs.r(b)(v, p).imag() / h;
+      });
+    return std::sqrt(std::fabs(cruise.krylov_dot(f, f)) / unknowns);
+  };
+  if (!cruise.keeps_residual()) cruise.keep_residual(true);  // the Newton layout (R, dQ, D apart)
+  double drop = 0.0;
+  int it = 0;
+  try {
+    const double f0 = evaluate();
+    double fn = f0, cfl = cfg.numerics.cfl;
+    for (it = 1; it <= cfg.numerics.iterations; ++it) {
+      drop = fn > 0.0 && f0 > 0.0 ? std::log10(f0 / fn) : 16.0;
+      if (drop >= cfg.numerics.residual_drop) break;
+      cruise.linearise();  // the base Q0 again (the last solve left a perturbed evaluation)
+      cruise.set_pseudo_time(cfl);
+      cruise.prepare_preconditioner();
+      for (std::size_t b = 0; b < nb; ++b)
+        cruise.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t v = 0; v < N; ++v) rhs[b](v, p) = -f[b](v, p);
+        });
+      cruise.solve_linearised(rhs, dx, nk.linear_tol);
+      for (std::size_t b = 0; b < nb; ++b)
+        cruise.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
+          for (std::size_t v = 0; v < N; ++v) x[b](v, p) += dx[b](v, p);
+        });
+      const double prev = fn;
+      fn = evaluate();
+      if (!std::isfinite(fn))
+        throw diverged_error("the complex-step lift slope: the sensitivity residual is not finite after linear step " +
+                             std::to_string(it));
+      // SER (Mulder & van Leer 1985) on the sensitivity residual, as the Newton steps' CFL
+      cfl = std::clamp(cfl * std::pow(prev / fn, nk.ser_exponent), cfg.numerics.cfl, std::max(cfg.numerics.cfl, nk.cfl_max));
+    }
+    drop = fn > 0.0 && f0 > 0.0 ? std::log10(f0 / fn) : 16.0;
+    cruise.linearise();  // Q0's residual, primitive variables and face radii, for what follows
+  } catch (const divergence_error& e) {
+    throw diverged_error(std::string("the complex-step lift slope: ") + e.what());
+  }
+  if (drop < cfg.numerics.residual_drop)
+    log << "warning: the complex-step lift slope's sensitivity residual fell " << drop
+        << " orders, short of residual_drop = " << cfg.numerics.residual_drop << "\n";
+  log << "  complex-step lift slope: " << std::min(it, cfg.numerics.iterations)
+      << " linear sensitivity steps (Newton-Krylov operator), drop " << drop << "\n";
+  return cs.forces(case_reference<Dim>(cfg)).CL.imag() / h;
+}
+
 /// \brief dCL/dalpha (per radian) at the case's flow point by complex step, started from
 /// `cruise`, the converged real solution (the quasi-steady model's lift slope when the
-/// case gives no cl_alpha): the steady solver in std::complex<double> with alpha + i h,
-/// iterated until the real residual has dropped residual_drop orders below `res_start`
-/// (the first residual of the real run) and the imaginary one residual_drop orders
-/// below its first value. The same number as squall cla's CLalpha, to that convergence.
+/// case gives no cl_alpha). Newton-Krylov cases: sensitivity_cl_alpha. Otherwise the
+/// steady solver in std::complex<double> with alpha + i h, LU-SGS iterations until the
+/// real residual has dropped residual_drop orders below `res_start` (the first residual
+/// of the real run) and the imaginary one residual_drop orders below its first value:
+/// the same number as squall cla's CLalpha, to that convergence.
 template <int Dim>
-double complex_step_cl_alpha(const case_config& cfg, const euler_solver<Dim>& cruise, double res_start,
+double complex_step_cl_alpha(const case_config& cfg, euler_solver<Dim>& cruise, double res_start,
                              std::ostream& log) {
+  // (holomorphic Newton steps from a converged real part would keep the CFL at cfl: SER
+  // follows the real residual, at round-off there; on the M 0.9 SST case they ran over
+  // 30 min of CPU without reaching the drop, session 9)
+  if (cfg.numerics.steady_method == steady_method::newton_krylov) return sensitivity_cl_alpha<Dim>(cfg, cruise, log);
   using C = std::complex<double>;
   auto s = make_solver<Dim, C>(cfg, generated_grid<Dim>{cruise.blocks(), cruise.patches()}, complex_step,
                                sensitivity_input::alpha);
-  // LU-SGS iterations also when the case's steady method is newton-krylov: from a converged
-  // real part the Newton steps' CFL (SER on the real residual, at round-off here) does not
-  // grow, each Newton step costs up to 60 complex residuals, and the imaginary part
-  // crawled (M 0.9 SST: over 30 min of CPU without reaching the drop, session 9). LU-SGS
-  // converges it at its own asymptotic rate; a linear sensitivity solve (J x = -dR/dalpha
-  // by FGMRES with complex-step products) would do better and is not written yet.
-  auto set = s.settings();
-  set.method = steady_method::lusgs;
-  s.set_settings(set);
   for (std::size_t b = 0; b < cruise.blocks().size(); ++b) {
     const auto src = cruise.q(b).raw();
     const auto dst = s.q(b).raw();

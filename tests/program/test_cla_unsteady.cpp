@@ -180,7 +180,7 @@ TEST_CASE("cla --wrt mode_frequency:N and gust_amplitude on a modal case: d dn(t
     const std::string sens = read_text(cs_dir / "sensitivity.csv");
     const std::string hi = read_text(dir / (nm + "_hi") / "out" / "history.csv");
     const std::string lo = read_text(dir / (nm + "_lo") / "out" / "history.csv");
-    double worst = 0.0;
+    double worst = 0.0, dn_gap = 0.0;
     for (const std::string q : {"dn", "q2"}) {  // q2: the elastic mode (q1 is the plunge)
       const auto d_cs = column(sens, "d" + q + "_d" + nm), v = column(sens, q);
       const auto h = column(hi, q), l = column(lo, q);
@@ -197,6 +197,7 @@ TEST_CASE("cla --wrt mode_frequency:N and gust_amplitude on a modal case: d dn(t
       CHECK(big > 0.0);
       CHECK(mid < 1e-8 * top);
       worst = std::max(worst, gap / big);
+      if (q == "dn") dn_gap = gap;
     }
     CHECK(worst < 2e-7);  // measured 3.5e-8 (mode_frequency, step 1e-4), 1.1e-9 (gust_amplitude, 1e-5)
     const std::string s = read_text(cs_dir / "summary.json");
@@ -211,7 +212,10 @@ TEST_CASE("cla --wrt mode_frequency:N and gust_amplitude on a modal case: d dn(t
       if (dn_h[k] + dn_l[k] > dn_h[kp] + dn_l[kp]) kp = k;
     const double fd = (dn_h[kp] - dn_l[kp]) / (2.0 * dx), peak_d = json_field(s, "dn_peak_deriv");
     MESSAGE(nm << ": dn_peak_deriv " << peak_d << ", FD at its step " << fd);
-    CHECK(std::fabs(peak_d - fd) < 1e-6 * std::fabs(fd));
+    // to 1e-6 of itself, or to the central difference's own error over the dn history
+    // (measured above: about 2e-12 for mode_frequency, whose peak derivative is 1.6e-6, so
+    // rounding in the two runs is 1e-6 of it there; session 9)
+    CHECK(std::fabs(peak_d - fd) <= std::max(1e-6 * std::fabs(fd), dn_gap));
   }
   // bad inputs: no mode, a mode out of range, a mode number on an input without modes,
   // the frequency of a case without elastic modes
@@ -290,4 +294,36 @@ TEST_CASE("quasi-steady without cl_alpha: the lift slope is squall cla's complex
   MESSAGE("quasi-steady CL_alpha " << run_slope << ", squall cla " << cla_slope << " per rad");
   CHECK(run_slope > 5.0);  // NACA 0012 at M 0.5: about 2 pi / beta = 7.3 on a fine grid
   CHECK(run_slope == doctest::Approx(cla_slope).epsilon(1e-8));  // measured 3e-10
+}
+
+TEST_CASE("quasi-steady after a Newton-Krylov start: the linear sensitivity solve's slope is squall cla's") {
+  const scratch_cleanup cleanup;
+  const auto dir = scratch_dir("cla-quasi-nk");
+  // the case above; its steady start by Newton-Krylov (20 LU-SGS iterations first), so the
+  // quasi-steady model's slope comes from F(x) = Im R(Q0 + i h x) / h = 0 solved with the
+  // Newton steps' operator (run_steady.hpp, sensitivity_cl_alpha); the reference is squall
+  // cla's complex step with LU-SGS from the free stream, both parts converged 11 orders
+  std::string c = gust_case(w0, mass, "quasi-steady");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"alpha_deg = 0.0", "alpha_deg = 1.0"},
+                                 {"cfl = 100.0", "cfl = 1000.0"}, {"iterations = 300", "iterations = 3000"},
+                                 {"residual_drop = 12.0", "residual_drop = 11.0"}})
+    c.replace(c.find(from), from.size(), to);
+  write_text(dir / "q.toml", c);
+  const std::string numerics = "[numerics]\n";
+  REQUIRE(c.find(numerics) != std::string::npos);
+  c.replace(c.find(numerics), numerics.size(), numerics + "steady_method = \"newton-krylov\"\nnewton_start = 20\n");
+  write_text(dir / "nk.toml", c);
+  auto r = cli({"run", (dir / "nk.toml").string(), "--out", (dir / "run").string()});
+  INFO(r.out);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("linear sensitivity steps") != std::string::npos);
+  CHECK(r.out.find("warning") == std::string::npos);
+  r = cli({"cla", (dir / "q.toml").string(), "--out", (dir / "cla").string()});
+  REQUIRE(r.status == 0);
+  const double run_slope = json_field(read_text(dir / "run" / "summary.json"), "CLalpha");
+  const double cla_slope = json_field(read_text(dir / "cla" / "summary.json"), "CLalpha");
+  MESSAGE("sensitivity solve CL_alpha " << run_slope << ", squall cla " << cla_slope << " per rad");
+  CHECK(run_slope > 5.0);
+  CHECK(run_slope == doctest::Approx(cla_slope).epsilon(1e-8));
 }
