@@ -273,15 +273,24 @@ TEST_CASE("cla --wrt mode_frequency:N and gust_amplitude on a modal case: d dn(t
   bad((dir / "tab.toml").string(), "gust_amplitude", "a tabulated gust has no amplitude");
 }
 
-TEST_CASE("quasi-steady without cl_alpha: the lift slope is squall cla's complex-step CLalpha") {
-  const scratch_cleanup cleanup;
-  const auto dir = scratch_dir("cla-quasi");
-  // at alpha 1 deg, the steady solutions converged 11 orders (both runs reach it)
+namespace {
+/// The gust case with the quasi-steady model at alpha 1 deg, its steady solutions converged
+/// 11 orders (CFL 1000, up to 3000 iterations).
+std::string quasi_steady_case() {
   std::string c = gust_case(w0, mass, "quasi-steady");
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"alpha_deg = 0.0", "alpha_deg = 1.0"},
                                  {"cfl = 100.0", "cfl = 1000.0"}, {"iterations = 300", "iterations = 3000"},
                                  {"residual_drop = 12.0", "residual_drop = 11.0"}})
     c.replace(c.find(from), from.size(), to);
+  return c;
+}
+}  // namespace
+
+TEST_CASE("quasi-steady without cl_alpha: the lift slope is squall cla's complex-step CLalpha") {
+  const scratch_cleanup cleanup;
+  const auto dir = scratch_dir("cla-quasi");
+  // at alpha 1 deg, the steady solutions converged 11 orders (both runs reach it)
+  std::string c = quasi_steady_case();
   write_text(dir / "q.toml", c);
   auto r = cli({"run", (dir / "q.toml").string(), "--out", (dir / "run").string()});
   INFO(r.err);
@@ -303,11 +312,7 @@ TEST_CASE("quasi-steady after a Newton-Krylov start: the linear sensitivity solv
   // quasi-steady model's slope comes from F(x) = Im R(Q0 + i h x) / h = 0 solved with the
   // Newton steps' operator (run_steady.hpp, sensitivity_cl_alpha); the reference is squall
   // cla's complex step with LU-SGS from the free stream, both parts converged 11 orders
-  std::string c = gust_case(w0, mass, "quasi-steady");
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"alpha_deg = 0.0", "alpha_deg = 1.0"},
-                                 {"cfl = 100.0", "cfl = 1000.0"}, {"iterations = 300", "iterations = 3000"},
-                                 {"residual_drop = 12.0", "residual_drop = 11.0"}})
-    c.replace(c.find(from), from.size(), to);
+  std::string c = quasi_steady_case();
   write_text(dir / "q.toml", c);
   const std::string numerics = "[numerics]\n";
   REQUIRE(c.find(numerics) != std::string::npos);
