@@ -128,53 +128,46 @@ double sensitivity_cl_alpha(const case_config& cfg, euler_solver<Dim>& cruise, s
   auto cs = make_solver<Dim, C>(cfg, generated_grid<Dim>{cruise.blocks(), cruise.patches()}, h,
                                 sensitivity_input::alpha);
   const std::size_t nb = cruise.blocks().size();
-  std::vector<typename euler_solver<Dim>::field_type> q0(nb);
-  for (std::size_t b = 0; b < nb; ++b) q0[b] = cruise.q(b);
+  const typename euler_solver<Dim>::krylov_space sp{&cruise};
   auto x = cruise.krylov_zero(), f = cruise.krylov_zero(), rhs = cruise.krylov_zero(), dx = cruise.krylov_zero();
   const double unknowns = double(cruise.n_cells() * N);
-  // f = F(x); returns its RMS
+  // f = F(x), with Q0 = cruise's Q (solve_linearised leaves Q at Q0); returns its RMS
   const auto evaluate = [&] {
     for (std::size_t b = 0; b < nb; ++b)
       cs.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-        for (std::size_t v = 0; v < N; ++v) cs.q(b)(v, p) = C(q0[b](v, p), h * x[b](v, p));
+        for (std::size_t v = 0; v < N; ++v) cs.q(b)(v, p) = C(cruise.q(b)(v, p), h * x[b](v, p));
       });
     cs.residual();
     for (std::size_t b = 0; b < nb; ++b)
       cs.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
         for (std::size_t v = 0; v < N; ++v) f[b](v, p) = cs.r(b)(v, p).imag() / h;
       });
-    return std::sqrt(std::fabs(cruise.krylov_dot(f, f)) / unknowns);
+    return std::sqrt(std::fabs(sp.dot(f, f)) / unknowns);
   };
   if (!cruise.keeps_residual()) cruise.keep_residual(true);  // the Newton layout (R, dQ, D apart)
   double drop = 0.0;
-  int it = 0;
+  int steps = 0;
   try {
     const double f0 = evaluate();
+    const auto drop_at = [f0](double fn) { return fn > 0.0 && f0 > 0.0 ? std::log10(f0 / fn) : 16.0; };
     double fn = f0, cfl = cfg.numerics.cfl;
-    for (it = 1; it <= cfg.numerics.iterations; ++it) {
-      drop = fn > 0.0 && f0 > 0.0 ? std::log10(f0 / fn) : 16.0;
-      if (drop >= cfg.numerics.residual_drop) break;
+    while ((drop = drop_at(fn)) < cfg.numerics.residual_drop && steps < cfg.numerics.iterations) {
+      ++steps;
       cruise.linearise();  // the base Q0 again (the last solve left a perturbed evaluation)
       cruise.set_pseudo_time(cfl);
       cruise.prepare_preconditioner();
-      for (std::size_t b = 0; b < nb; ++b)
-        cruise.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-          for (std::size_t v = 0; v < N; ++v) rhs[b](v, p) = -f[b](v, p);
-        });
+      sp.assign(rhs, f);
+      sp.scale(rhs, -1.0);
       cruise.solve_linearised(rhs, dx, nk.linear_tol);
-      for (std::size_t b = 0; b < nb; ++b)
-        cruise.each_cell(b, [&](std::ptrdiff_t p, int, int, int) {
-          for (std::size_t v = 0; v < N; ++v) x[b](v, p) += dx[b](v, p);
-        });
+      sp.axpy(1.0, dx, x);
       const double prev = fn;
       fn = evaluate();
       if (!std::isfinite(fn))
         throw diverged_error("the complex-step lift slope: the sensitivity residual is not finite after linear step " +
-                             std::to_string(it));
+                             std::to_string(steps));
       // SER (Mulder & van Leer 1985) on the sensitivity residual, as the Newton steps' CFL
       cfl = std::clamp(cfl * std::pow(prev / fn, nk.ser_exponent), cfg.numerics.cfl, std::max(cfg.numerics.cfl, nk.cfl_max));
     }
-    drop = fn > 0.0 && f0 > 0.0 ? std::log10(f0 / fn) : 16.0;
     cruise.linearise();  // Q0's residual, primitive variables and face radii, for what follows
   } catch (const divergence_error& e) {
     throw diverged_error(std::string("the complex-step lift slope: ") + e.what());
@@ -182,8 +175,8 @@ double sensitivity_cl_alpha(const case_config& cfg, euler_solver<Dim>& cruise, s
   if (drop < cfg.numerics.residual_drop)
     log << "warning: the complex-step lift slope's sensitivity residual fell " << drop
         << " orders, short of residual_drop = " << cfg.numerics.residual_drop << "\n";
-  log << "  complex-step lift slope: " << std::min(it, cfg.numerics.iterations)
-      << " linear sensitivity steps (Newton-Krylov operator), drop " << drop << "\n";
+  log << "  complex-step lift slope: " << steps << " linear sensitivity steps (Newton-Krylov operator), drop " << drop
+      << "\n";
   return cs.forces(case_reference<Dim>(cfg)).CL.imag() / h;
 }
 
