@@ -3,7 +3,13 @@
 /// and the MUSCL face reconstruction (flux/muscl.hpp) in 3D, for double and
 /// xsimd::batch<double>, over 4096 faces stored structure-of-arrays (one contiguous array
 /// per variable, as a block stores them along i). Reports faces per second (items) and the
-/// bytes streamed (inputs read + fluxes written).
+/// bytes streamed (inputs read + fluxes written); and each kernel's floating-point
+/// operations per face (the same source instantiated with the counting scalar of
+/// flop_count.hpp), its GFLOP/s and the fraction of the machine's FMA peak
+/// (machine_peak.hpp) that is.
+
+// first: the counting scalar's overloads must precede the kernels (flop_count.hpp)
+#include "flop_count.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -17,6 +23,7 @@
 #include "squall/flux/muscl.hpp"
 #include "squall/flux/numerical_flux.hpp"
 #include "squall/flux/roe.hpp"
+#include "machine_peak.hpp"
 
 namespace {
 
@@ -91,8 +98,49 @@ face_data& data() {
   return d;
 }
 
+template <int Dim, class T, flux_type F>
+state<T, Dim> flux_of(const ideal_gas& gas, const state<T, Dim>& wl, const state<T, Dim>& wr, const vec<T, Dim>& S,
+                      const T& sd) {
+  if constexpr (F == flux_type::roe)
+    return roe_flux<Dim>(gas, wl, wr, S, sd);
+  else if constexpr (F == flux_type::hllew)
+    return hllew_flux<Dim>(gas, wl, wr, S, sd);
+  else
+    return modified_hllew_flux<Dim>(gas, wl, wr, S, sd);
+}
+
+/// \brief The operations of one face, the mean over the benchmark's faces (every face
+/// takes the same operations: the kernels are branch-free in the scalar type).
+template <flux_type F>
+flop_tally flux_tally() {
+  const face_data& d = data();
+  const ideal_gas gas;
+  flop_counter() = {};
+  for (std::size_t i = 0; i < n_faces; ++i) {
+    state<counted, dim> wl, wr;
+    vec<counted, dim> S;
+    counted sd;
+    d.load_face(i, wl, wr, S, sd);
+    benchmark::DoNotOptimize(flux_of<dim, counted, F>(gas, wl, wr, S, sd));
+  }
+  return flop_counter();
+}
+
+/// \brief Counters from a kernel's operation count: FLOPs and library calls per face,
+/// GFLOP/s at the measured rate, and the fraction of this build's FMA peak.
+void set_flop_counters(benchmark::State& st, const flop_tally& t, std::size_t faces_per_iteration,
+                       std::size_t faces_counted) {
+  const double per_face = double(t.flops()) / double(faces_counted);
+  const double total = per_face * double(st.iterations()) * double(faces_per_iteration);
+  st.counters["flops_per_face"] = per_face;
+  if (t.calls) st.counters["calls_per_face"] = double(t.calls) / double(faces_counted);
+  st.counters["GFLOP_per_s"] = benchmark::Counter(total * 1e-9, benchmark::Counter::kIsRate);
+  st.counters["fraction_of_peak"] = benchmark::Counter(total / bench::fma_peak_flops(), benchmark::Counter::kIsRate);
+}
+
 template <class T, flux_type F>
 void bm_flux(benchmark::State& st) {
+  const flop_tally ops = flux_tally<F>();
   face_data& d = data();
   const ideal_gas gas;
   for (auto _ : st) {
@@ -101,13 +149,7 @@ void bm_flux(benchmark::State& st) {
       vec<T, dim> S;
       T sd;
       d.load_face(i, wl, wr, S, sd);
-      state<T, dim> f;
-      if constexpr (F == flux_type::roe)
-        f = roe_flux<dim>(gas, wl, wr, S, sd);
-      else if constexpr (F == flux_type::hllew)
-        f = hllew_flux<dim>(gas, wl, wr, S, sd);
-      else
-        f = modified_hllew_flux<dim>(gas, wl, wr, S, sd);
+      const state<T, dim> f = flux_of<dim, T, F>(gas, wl, wr, S, sd);
       for (std::size_t k = 0; k < nv; ++k) store_value(&d.f[k][i], f[k]);
     }
     benchmark::DoNotOptimize(d.f[0].data());
@@ -116,6 +158,22 @@ void bm_flux(benchmark::State& st) {
   st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * n_faces));
   st.SetBytesProcessed(
       static_cast<std::int64_t>(st.iterations() * n_faces * (2 * nv + dim + 1 + nv) * 8));
+  set_flop_counters(st, ops, n_faces, n_faces);
+}
+
+/// \brief MUSCL's operations for the faces of one line of cells (as bm_muscl runs it).
+flop_tally muscl_tally(std::size_t& faces) {
+  const auto& q = data().wl;
+  flop_counter() = {};
+  faces = 0;
+  for (std::size_t i = 1; i + 2 < n_faces; ++i, ++faces) {
+    state<counted, dim> wm1, w0, w1, w2, wl, wr;
+    for (std::size_t k = 0; k < nv; ++k) wm1[k] = q[k][i - 1], w0[k] = q[k][i], w1[k] = q[k][i + 1], w2[k] = q[k][i + 2];
+    muscl_face<dim>(limiter_type::van_albada, 1.0 / 3.0, wm1, w0, w1, w2, wl, wr);
+    benchmark::DoNotOptimize(wl);
+    benchmark::DoNotOptimize(wr);
+  }
+  return flop_counter();
 }
 
 /// \brief MUSCL (kappa = 1/3, van Albada) face states from a line of cells: face i uses
@@ -154,6 +212,9 @@ void bm_muscl(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
   st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * (n_faces - 3 * L)));
+  std::size_t counted_faces = 0;
+  const flop_tally ops = muscl_tally(counted_faces);
+  set_flop_counters(st, ops, n_faces - 3 * L, counted_faces);
 }
 
 using batch = xsimd::batch<double>;

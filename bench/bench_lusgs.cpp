@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bench_problem.hpp"
+#include "machine_peak.hpp"
 #include "squall/solver/lusgs.hpp"
 
 namespace {
@@ -42,7 +43,17 @@ void lusgs_iteration_euler3d(benchmark::State& st) {
   set_counters(st, s.n_cells());
 }
 
-/// The inviscid residual alone (primitives, halos, boundary conditions, fluxes).
+/// Bytes per interior cell the residual's passes must stream at the least, each array
+/// once per pass (doubles): the primitive pass reads Q and writes W (5 + 5); each of the
+/// 3 face directions reads W (5) and the face vectors (3) and writes the face radii (1);
+/// R is written by the i faces (5) and read and written by the j and k faces (10 + 10).
+/// Halos, boundary faces and the MUSCL neighbours' reuse within cache are left out, so
+/// this is a lower bound on the traffic.
+constexpr double residual_bytes_per_cell = 8.0 * (10 + 3 * 9 + 5 + 20);
+
+/// The inviscid residual alone (primitives, halos, boundary conditions, fluxes);
+/// `fraction_of_triad`: residual_bytes_per_cell at the measured rate over the triad
+/// bandwidth measured in the same process (machine_peak.hpp).
 void inviscid_residual_euler3d(benchmark::State& st) {
   auto s = make_solver(int(st.range(0)));
   s.residual();
@@ -52,6 +63,10 @@ void inviscid_residual_euler3d(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
   set_counters(st, s.n_cells());
+  const double bytes = residual_bytes_per_cell * double(s.n_cells()) * double(st.iterations());
+  st.counters["bytes_per_cell"] = residual_bytes_per_cell;
+  st.counters["fraction_of_triad"] =
+      benchmark::Counter(bytes / triad_peak_bytes_per_second(), benchmark::Counter::kIsRate);
 }
 
 /// Both LU-SGS sweeps alone (lusgs_sweeps) on the 64^3 problem's block and state: face

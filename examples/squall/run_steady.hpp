@@ -155,7 +155,9 @@ double sensitivity_cl_alpha(const case_config& cfg, euler_solver<Dim>& cruise, s
       ++steps;
       cruise.linearise();  // the base Q0 again (the last solve left a perturbed evaluation)
       cruise.set_pseudo_time(cfl);
-      cruise.prepare_preconditioner();
+      // Q0 is fixed: the faces of the matrix once, then only its V/dt (the CFL moves)
+      using update = typename euler_solver<Dim>::jacobian_update;
+      cruise.prepare_preconditioner(steps == 1 ? update::faces : update::pseudo_time_only);
       sp.assign(rhs, f);
       sp.scale(rhs, -1.0);
       cruise.solve_linearised(rhs, dx, nk.linear_tol);

@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "scalar_types.hpp"
 #include "squall/core/simd_access.hpp"
 #include "squall/core/small_vector.hpp"
@@ -90,4 +93,37 @@ TEST_CASE("complex batches agree with std::complex lane by lane (complex-step ke
     CHECK(at(sg, l) == squall::sign(in[l]));
     CHECK(at(se, l) == squall::select(squall::less(in[l], in2[l]), in[l], in2[l]));
   }
+}
+
+TEST_CASE("pow_positive: batches within (2 + |e log2 x|) ulp of std::pow for x > 0, complex steps exact") {
+  // the modified HLLEW's entropy ratio (rho_l / rho_r)^gamma: ratios from weak waves to
+  // strong shocks and expansions, gamma and other exponents. exp2(t), t = e log2 x,
+  // turns t's rounding (|t| 2^-53 and log2's) into a relative error of ln 2 times it:
+  // about |t| / 2 ulp of the result, so the bound grows with |t|; near x = 1, the
+  // faces' usual ratios, it is std::pow's 1 ulp
+  using B = xsimd::batch<double>;
+  constexpr std::size_t L = lanes_v<B>;
+  double worst_near_1 = 0.0, worst_excess = -1e300;
+  for (const double e : {1.4, 1.0 / 1.4, 2.5, 0.5}) {
+    for (int k = 0; k < 4000; k += int(L)) {
+      double x[L], y[L];
+      for (std::size_t l = 0; l < L; ++l) x[l] = std::pow(10.0, -3.0 + 6.0 * double(k + int(l)) / 4000.0);
+      simd_store(y, squall::pow_positive(simd_load<B>(x), e));
+      for (std::size_t l = 0; l < L; ++l) {
+        const double ref = std::pow(x[l], e);
+        const double ulps = std::fabs(y[l] - ref) / (ref * std::numeric_limits<double>::epsilon());
+        const double t = std::fabs(e * std::log2(x[l]));
+        worst_excess = std::max(worst_excess, ulps - (2.0 + t));
+        if (x[l] > 0.7 && x[l] < 1.3) worst_near_1 = std::max(worst_near_1, ulps);
+      }
+    }
+    // double: std::pow itself; complex: d/dx x^e = e x^(e-1) by the complex step
+    CHECK(squall::pow_positive(0.8, e) == std::pow(0.8, e));
+    const std::complex<double> z = squall::pow_positive(std::complex<double>(0.8, 1e-30), e);
+    CHECK(z.imag() / 1e-30 == doctest::Approx(e * std::pow(0.8, e - 1.0)).epsilon(1e-14));
+  }
+  MESSAGE("pow_positive batch: worst error for x in (0.7, 1.3) ", worst_near_1, " ulp; worst excess over 2 + |t|: ",
+          worst_excess);
+  CHECK(worst_excess <= 0.0);
+  CHECK(worst_near_1 <= 1.0);
 }

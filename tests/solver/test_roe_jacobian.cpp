@@ -227,6 +227,46 @@ TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt")
   CHECK((faces() - J5).cwiseAbs().maxCoeff() > 1e-4 * J5.cwiseAbs().maxCoeff());
 }
 
+TEST_CASE("prepare_preconditioner's jacobian_update: faces assembles whatever the lag, pseudo_time_only keeps them") {
+  // the sensitivity solve's use (run_steady.hpp): Q0 fixed, the faces once, then V/dt
+  steady_settings st;
+  st.method = steady_method::newton_krylov;
+  st.nk.preconditioner = newton_preconditioner::roe_ilu;
+  st.nk.jacobian_lag = 3;
+  auto s = box_solver<double>(flux_type::modified_hllew, st);
+  const auto un = unknowns(s);
+  const int n = int(un.size());
+  const auto faces = [&]() {
+    Eigen::VectorXd v(n);
+    for (int r = 0; r < n; ++r) v(r) = s.pseudo_time_diagonal(un[std::size_t(r)].b)[std::size_t(un[std::size_t(r)].p)];
+    return Eigen::MatrixXd(assembled(s, un) - Eigen::MatrixXd(v.asDiagonal()));
+  };
+  using update = euler_solver<3>::jacobian_update;
+  s.linearise();
+  s.set_pseudo_time(5.0);
+  s.prepare_preconditioner();
+  const Eigen::MatrixXd J0 = faces();
+  // a new state: by lag 3 the next call would keep J0's faces; `faces` assembles the new ones
+  s.q(0)(0, s.blocks()[0].idx(1, 1, 0)) *= 1.05;
+  s.linearise();
+  s.set_pseudo_time(5.0);
+  s.prepare_preconditioner(update::faces);
+  const Eigen::MatrixXd J1 = faces();
+  CHECK((J1 - J0).cwiseAbs().maxCoeff() > 1e-4 * J0.cwiseAbs().maxCoeff());
+  // lag 1 would assemble at every call: pseudo_time_only keeps J1's faces at a new CFL
+  // and at a changed state alike, and takes the new V/dt
+  auto t = s.settings();
+  t.nk.jacobian_lag = 1;
+  s.set_settings(t);
+  s.q(0)(0, s.blocks()[0].idx(1, 1, 0)) /= 1.05;
+  s.linearise();
+  s.set_pseudo_time(40.0);
+  s.prepare_preconditioner(update::pseudo_time_only);
+  CHECK((faces() - J1).cwiseAbs().maxCoeff() < 1e-13 * J1.cwiseAbs().maxCoeff());
+  s.prepare_preconditioner();  // by lag 1: the faces of the state now, J0's
+  CHECK((faces() - J0).cwiseAbs().maxCoeff() < 1e-13 * J0.cwiseAbs().maxCoeff());
+}
+
 using test::naca_tiny_grid;
 
 TEST_CASE("on the dense tiny-mesh check the Roe-Jacobian preconditioners need fewer Krylov steps than LU-SGS") {

@@ -217,6 +217,21 @@ inline xsimd::batch<std::complex<double>, A> pow(const xsimd::batch<std::complex
   return xsimd::pow(x, xsimd::batch<std::complex<double>, A>(e));
 }
 
+/// \brief x^e for x > 0 only (the ratios of densities and pressures): batches by
+/// exp2(e log2 x), 1.4x the speed of xsimd::pow (which handles every sign and special
+/// case) at the same accuracy on such arguments (within 1 ulp of std::pow over x in
+/// [0.7, 1.3], e = 1.4; bench/README.md, session 10). double and complex: std::pow.
+inline double pow_positive(double x, double e) { return std::pow(x, e); }
+inline std::complex<double> pow_positive(const std::complex<double>& x, double e) { return std::pow(x, e); }
+template <class A>
+inline xsimd::batch<double, A> pow_positive(const xsimd::batch<double, A>& x, double e) {
+  return xsimd::exp2(xsimd::batch<double, A>(e) * xsimd::log2(x));
+}
+template <class A>
+inline xsimd::batch<std::complex<double>, A> pow_positive(const xsimd::batch<std::complex<double>, A>& x, double e) {
+  return xsimd::pow(x, xsimd::batch<std::complex<double>, A>(e));
+}
+
 inline double log(double x) { return std::log(x); }
 inline std::complex<double> log(const std::complex<double>& x) { return std::log(x); }
 template <class A>

@@ -43,7 +43,7 @@ T modified_hllew_weight(const ideal_gas& gas, const state<T, Dim>& wl, const sta
   // q = s_r / s_l with one pow instead of two (ideal_gas::entropy_w on each side);
   // |s_r - s_l| / min(s_l, s_r) = max(q, 1/q) - 1 exactly.
   constexpr int p = Dim + 1;
-  const T q = (wr[p] / wl[p]) * squall::pow(wl[0] / wr[0], gas.gamma);
+  const T q = (wr[p] / wl[p]) * squall::pow_positive(wl[0] / wr[0], gas.gamma);
   const T jump = squall::max(q, T(1.0) / q) - T(1.0);
   const T r = squall::min(T(1.0), jump * T(1.0 / entropy_threshold));
   return r * r * (T(3.0) - T(2.0) * r);

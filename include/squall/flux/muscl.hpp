@@ -84,6 +84,12 @@ T minmod(const T& a, const T& b) {
 }
 
 /// \brief ATvL van Albada slope factor s = max(0, (2 a b + eps)/(a^2 + b^2 + eps)), Eq. (K3).
+///
+/// Taken per cell along a direction with a = q_i - q_{i-1}, b = q_{i+1} - q_i: the factor
+/// of q_l at the face ahead of the cell and of q_r at the face behind it is the same pair,
+/// so one value serves both faces (the residual computes it once per cell, residual.hpp).
+/// The pair is always passed in the cell's order: a^2 + b^2 contracts to fma(b, b, a^2),
+/// so (a, b) and (b, a) may round differently.
 template <class T>
 T van_albada_factor(const T& a, const T& b, const T& eps) {
   return squall::max(T(0.0), (T(2.0) * a * b + eps) / (a * a + b * b + eps));
@@ -97,18 +103,9 @@ T van_albada_correction(double kappa, const T& s, const T& d_up, const T& d_face
   return T(0.25) * s * ((T(1.0) - ks) * d_up + (T(1.0) + ks) * d_face);
 }
 
-/// \brief The van Albada factor of a cell along a direction from its backward and forward
-/// differences (q_i - q_{i-1}, q_{i+1} - q_i): the factor of q_l at the face ahead of the
-/// cell and of q_r at the face behind it (the same pair, so one value serves both faces;
-/// the residual computes it once per cell, residual.hpp).
-template <class T>
-T van_albada_cell_factor(const T& back, const T& fwd, const T& eps) {
-  return van_albada_factor(back, fwd, eps);
-}
-
 /// \brief One-sided kappa correction 1/4 [(1 - kappa) d_upwind + (1 + kappa) d_face] under
 /// the limiter: q_l = q0 + it (d_upwind = dm), q_r = q1 - it (d_upwind = dp). (muscl_face
-/// takes van Albada's factors by cell, van_albada_cell_factor, not from here.)
+/// takes van Albada's factors by cell, in the cell's order, not from here.)
 template <class T>
 T kappa_correction(limiter_type lim, double kappa, const T& d_up, const T& d_face, const T& eps) {
   switch (lim) {
@@ -142,9 +139,9 @@ void muscl_face(limiter_type lim, double kappa, const T& qm1, const T& q0, const
   const T dp = q2 - q1;
   if (lim == limiter_type::van_albada) {
     // the factors of the cells q0 (pair dm, d0) and q1 (pair d0, dp), in the cells'
-    // order as the residual's once-per-cell factors (van_albada_cell_factor)
-    ql = q0 + detail::van_albada_correction(kappa, detail::van_albada_cell_factor(dm, d0, eps), dm, d0);
-    qr = q1 - detail::van_albada_correction(kappa, detail::van_albada_cell_factor(d0, dp, eps), dp, d0);
+    // order as the residual's once-per-cell factors (van_albada_factor)
+    ql = q0 + detail::van_albada_correction(kappa, detail::van_albada_factor(dm, d0, eps), dm, d0);
+    qr = q1 - detail::van_albada_correction(kappa, detail::van_albada_factor(d0, dp, eps), dp, d0);
     return;
   }
   ql = q0 + detail::kappa_correction(lim, kappa, dm, d0, eps);
@@ -193,7 +190,7 @@ void muscl_face(limiter_type lim, double kappa, const state<T, Dim>& wm1, const 
 }
 
 /// \brief Van Albada face states (Eq. K3 with the positivity fallback, as the overload
-/// above) from the cells' factors given: s0 of cell w0 (van_albada_cell_factor of the pair
+/// above) from the cells' factors given: s0 of cell w0 (van_albada_factor of the pair
 /// w0 - wm1, w1 - w0), s1 of cell w1 (pair w1 - w0, w2 - w1), per variable: the values
 /// of the overload above with limiter_type::van_albada and the same eps (to rounding:
 /// where GCC contracts the factor's products into FMAs depends on the context).

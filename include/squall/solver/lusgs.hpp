@@ -237,45 +237,39 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       }
     }
   };
-  if (Dim == 3 && nj > 1 && worth_threads(B.n_interior())) {
-    // threads inside the block, pipelined (one parallel region, no barrier per plane):
-    // thread t of n owns the lines j0 <= j < j1 of every plane k (even_part of j) and
-    // sweeps them in the serial order. Forward, it starts its part of plane k once thread
-    // t - 1 has finished its part of plane k (line (j0 - 1, k) is read); its lines of
-    // plane k - 1 and of lower j are its own, done before. Backward, mirrored: planes
-    // from nk - 1 down, after thread t + 1's part of the same plane; the last thread
-    // starts it only after its forward sweep, i.e. after every thread's (each waited for
-    // the one before), so no forward line reads a dq the backward sweep changed. Each
-    // line computes exactly what the serial sweep does from the same neighbour values:
-    // the same bits on any thread count. Progress (steps done: planes forward, then nk +
-    // planes backward) is published with release and awaited with acquire
-    // (pipeline_flags, one cache line per thread).
-    const int team = std::min(max_threads(), nj);
-    pipeline_flags done(team);
-    parallel_team(team, [&](int t, int n) {
-      const auto [j0, j1] = even_part(nj, n, t);
-      try {
-        for (int k = 0; k < nk; ++k) {
-          if (t > 0) done.wait(t - 1, k + 1);
-          for (int j = j0; j < j1; ++j) line(j, k, true, j0, j1);
-          done.publish(t, k + 1);
-        }
-        for (int k = nk - 1; k >= 0; --k) {
-          if (t < n - 1) done.wait(t + 1, 2 * nk - k);
-          for (int j = j1 - 1; j >= j0; --j) line(j, k, false, j0, j1);
-          done.publish(t, 2 * nk - k);
-        }
-      } catch (...) {
-        done.fail(t);  // the others must not wait for it
-        throw;
+  // Threads inside the block, pipelined (one parallel region, no barrier per plane):
+  // thread t of n owns the lines j0 <= j < j1 of every plane k (even_part of j) and
+  // sweeps them in the serial order. Forward, it starts its part of plane k once thread
+  // t - 1 has finished its part of plane k (line (j0 - 1, k) is read); its lines of
+  // plane k - 1 and of lower j are its own, done before. Backward, mirrored: planes
+  // from nk - 1 down, after thread t + 1's part of the same plane; the last thread
+  // starts it only after its forward sweep, i.e. after every thread's (each waited for
+  // the one before), so no forward line reads a dq the backward sweep changed. Each
+  // line computes exactly what the serial sweep does from the same neighbour values:
+  // the same bits on any thread count. Progress (steps done: planes forward, then nk +
+  // planes backward) is published with release and awaited with acquire
+  // (pipeline_flags, one cache line per thread). The serial sweep is the same code as a
+  // team of one (t = 0 of n = 1: all of j, no waits), not a second loop nest.
+  const int team = Dim == 3 && nj > 1 && worth_threads(B.n_interior()) ? std::min(max_threads(), nj) : 1;
+  pipeline_flags done(team);
+  parallel_team(team, [&](int t, int n) {
+    const auto [j0, j1] = even_part(nj, n, t);
+    try {
+      for (int k = 0; k < nk; ++k) {
+        if (t > 0) done.wait(t - 1, k + 1);
+        for (int j = j0; j < j1; ++j) line(j, k, true, j0, j1);
+        done.publish(t, k + 1);
       }
-    });
-    return;
-  }
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j) line(j, k, true, 0, nj);
-  for (int k = nk - 1; k >= 0; --k)
-    for (int j = nj - 1; j >= 0; --j) line(j, k, false, 0, nj);
+      for (int k = nk - 1; k >= 0; --k) {
+        if (t < n - 1) done.wait(t + 1, 2 * nk - k);
+        for (int j = j1 - 1; j >= j0; --j) line(j, k, false, j0, j1);
+        done.publish(t, 2 * nk - k);
+      }
+    } catch (...) {
+      done.fail(t);  // the others must not wait for it
+      throw;
+    }
+  });
 }
 
 }  // namespace squall

@@ -116,7 +116,7 @@ void face_flux_batch(const ideal_gas& gas, const block<Dim, Real>& B,
   lam = gas.max_wave_speed_w<Dim>(T(0.5) * (wm1 + w0), S, sd);
 }
 
-/// \brief Van Albada factors (detail::van_albada_cell_factor, eps = disc.limiter_eps as
+/// \brief Van Albada factors (detail::van_albada_factor, eps = disc.limiter_eps as
 /// face_flux_batch's) of lanes_v<T> consecutive cells from padded index p along the
 /// direction of stride s, per variable.
 template <class T, int Dim, class Real>
@@ -126,7 +126,7 @@ state<T, Dim> van_albada_cell_factors(const cell_field<Real, n_vars<Dim>>& w, st
   const T eps(disc.limiter_eps);
   state<T, Dim> fac;
   for (std::size_t v = 0; v < n_vars<Dim>; ++v)
-    fac[v] = detail::van_albada_cell_factor(wc[v] - wb[v], wf[v] - wc[v], eps);
+    fac[v] = detail::van_albada_factor(wc[v] - wb[v], wf[v] - wc[v], eps);
   return fac;
 }
 

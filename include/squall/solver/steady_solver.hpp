@@ -530,15 +530,23 @@ class euler_solver {
     });
   }
 
+  /// \brief Which faces of the preconditioner matrix prepare_preconditioner assembles.
+  enum class jacobian_update {
+    by_lag,            ///< every nk.jacobian_lag-th call (Newton steps: Q0 moves each step)
+    faces,             ///< all of them (a new Q0)
+    pseudo_time_only,  ///< none: Q0 is the last assembly's (a sensitivity solve about a fixed
+                       ///< state), only V/dt is new
+  };
   /// \brief After linearise() and set_pseudo_time(): assemble and factor the first-order
   /// block Jacobian V/dt + dR1/dQ of every block at Q0 (roe_jacobian.hpp) when
-  /// nk.preconditioner is roe_ilu or roe_sgs (the faces every nk.jacobian_lag-th call,
-  /// else only the new V/dt); nothing for lusgs. newton_iterate calls it.
-  void prepare_preconditioner() {
+  /// nk.preconditioner is roe_ilu or roe_sgs (the faces as `update` says, else only the
+  /// new V/dt); nothing for lusgs. newton_iterate calls it by lag.
+  void prepare_preconditioner(jacobian_update update = jacobian_update::by_lag) {
     const auto kind = m_set.nk.preconditioner;
     if (kind == newton_preconditioner::lusgs) return;
     if (m_nk_pc.n_blocks() != m_blocks.size()) m_nk_pc.set_topology(m_blocks, m_patches, m_links);
-    const bool fresh = m_nk_pc_age <= 0 || m_nk_pc_age >= std::max(1, m_set.nk.jacobian_lag);
+    const bool fresh = m_nk_pc_age <= 0 || update == jacobian_update::faces ||
+                       (update == jacobian_update::by_lag && m_nk_pc_age >= std::max(1, m_set.nk.jacobian_lag));
     m_nk_pc_age = fresh ? 1 : m_nk_pc_age + 1;
     for_blocks([&](std::size_t b) {
       if (fresh)
