@@ -47,6 +47,17 @@ if(SQUALL_TOP_LEVEL)
   target_compile_options(squall_flags INTERFACE -Wall -Wextra -Wpedantic
     $<$<BOOL:${SQUALL_WERROR}>:-Werror>
     $<IF:$<BOOL:${SQUALL_NATIVE}>,-march=native,-march=x86-64-v3>)
+  # Complex division (the complex-step runs' std::complex<double> scalar paths: the
+  # sweeps' recursion, the boundary conditions) inline by Smith's algorithm instead of a
+  # call to libgcc's __divdc3, whose C99 Annex G recovery of infinite and NaN operands a
+  # flow solution never needs (a NaN is a divergence, solver/steady_solver.hpp). Same
+  # range reduction, so the same accuracy; 5-7 % of a complex-step iteration
+  # (bench/README.md, session 10). GCC only (clang 14 has no such flag).
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-fcx-fortran-rules SQUALL_HAS_CX_FORTRAN_RULES)
+  if(SQUALL_HAS_CX_FORTRAN_RULES)
+    target_compile_options(squall_flags INTERFACE -fcx-fortran-rules)
+  endif()
   # GCC 12 warns falsely about std::string concatenation at -O2/-O3 (-Wrestrict inside
   # libstdc++'s char_traits; GCC PR 105329 and 105651, fixed in GCC 13).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
