@@ -57,26 +57,31 @@ TEST_CASE("batch kernels decide lane by lane") {
   }
 }
 
-TEST_CASE("complex batches agree with std::complex lane by lane (complex-step kernels in batches)") {
+TEST_CASE("complex-step batches agree with std::complex lane by lane for complex steps") {
+  // complex_step_batch drops products of two imaginary parts: for a complex step's
+  // imaginary parts (h = 1e-30 times order 1) std::complex's full arithmetic rounds to
+  // the same values, so each part agrees to rounding of its own size
   using C = std::complex<double>;
   using BC = squall::simd_t<C>;
   static_assert(scalar<BC> && lanes_v<BC> == lanes_v<xsimd::batch<double>> && is_batch_v<BC>);
   constexpr std::size_t L = lanes_v<BC>;
-  // real parts of both signs and zero, imaginary parts of a complex step and of order 1
+  const double h = 1e-30;
+  // real parts of both signs and zero, imaginary parts h times order 1 of both signs
   C in[L], in2[L], out[L];
   for (std::size_t l = 0; l < L; ++l) {
-    in[l] = C((l % 3 == 0 ? -1.0 : 1.0) * (0.5 + double(l)), l % 2 ? 1e-30 : -0.75 * double(l));
-    in2[l] = C(1.5 - double(l) * 0.4, 2e-30 * double(l));
+    in[l] = C((l % 3 == 0 ? -1.0 : 1.0) * (0.5 + double(l)), h * (l % 2 ? 1.0 : -0.75 * double(l + 1)));
+    in2[l] = C(1.5 - double(l) * 0.4, h * 2.0 * double(l + 1));
   }
   in[L - 1] = C(0.0, 0.0);
   const BC x = simd_load<BC>(in), y = simd_load<BC>(in2);
   simd_store(out, x);  // interleaved storage round trip
-  const auto close = [](const C& a, const C& b) {
-    const double s = std::max(std::abs(b), 1e-300);
-    return std::abs(a.real() - b.real()) <= 1e-15 * s && std::abs(a.imag() - b.imag()) <= 1e-15 * s;
+  const auto close = [h](const C& a, const C& b) {
+    const double sr = std::max(std::abs(b.real()), 1e-300), si = std::max(std::abs(b.imag()), h * 1e-300);
+    return std::abs(a.real() - b.real()) <= 1e-15 * sr && std::abs(a.imag() - b.imag()) <= 1e-15 * std::max(si, h);
   };
   const BC q = x / y + x * y - y, a = squall::abs(x), mx = squall::max(x, y), mn = squall::min(x, y);
-  const BC sq = squall::sqrt(x), sg = squall::sign(x), se = squall::select(squall::less(x, y), x, y);
+  const BC sq = squall::sqrt(y), sg = squall::sign(x), se = squall::select(squall::less(x, y), x, y);
+  const BC pw = squall::pow(squall::abs(y), 1.4), lg = squall::log(squall::abs(y));
   const auto at = [&](const BC& b, std::size_t l) {
     C o[L];
     simd_store(o, b);
@@ -89,9 +94,24 @@ TEST_CASE("complex batches agree with std::complex lane by lane (complex-step ke
     CHECK(at(a, l) == squall::abs(in[l]));
     CHECK(at(mx, l) == squall::max(in[l], in2[l]));
     CHECK(at(mn, l) == squall::min(in[l], in2[l]));
-    CHECK(close(at(sq, l), std::sqrt(in[l])));
+    if (in2[l].real() > 0.0) CHECK(close(at(sq, l), std::sqrt(in2[l])));
     CHECK(at(sg, l) == squall::sign(in[l]));
     CHECK(at(se, l) == squall::select(squall::less(in[l], in2[l]), in[l], in2[l]));
+    const C ay = squall::abs(in2[l]);
+    CHECK(close(at(pw, l), std::pow(ay, 1.4)));
+    CHECK(close(at(lg, l), std::log(ay)));
+  }
+  // the real parts are the double batch's to the bit: a / c, not (ac + bd)/(c^2 + d^2)
+  using B = xsimd::batch<double>;
+  double re[L], im[L];
+  for (std::size_t l = 0; l < L; ++l) re[l] = in[l].real(), im[l] = in2[l].real();
+  const B xr = simd_load<B>(re), yr = simd_load<B>(im);
+  double qr[L], sr[L];
+  simd_store(qr, xr / yr);
+  simd_store(sr, squall::sqrt(squall::abs(yr)));
+  for (std::size_t l = 0; l < L; ++l) {
+    CHECK(at(x / y, l).real() == qr[l]);
+    CHECK(at(squall::sqrt(squall::abs(y)), l).real() == sr[l]);
   }
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// \brief The one customisation point for scalar types: double, std::complex<double>,
-/// xsimd::batch<double> and xsimd::batch<std::complex<double>> (lanes of complex values
-/// held as one batch of real parts and one of imaginary parts). Kernels call only these
+/// xsimd::batch<double> and complex_step_batch (lanes of complex-step values held as one
+/// batch of real parts and one of imaginary parts, core/complex_step_batch.hpp). Kernels call only these
 /// functions, so one kernel compiles for ordinary runs, vectorised runs and complex-step
 /// derivatives, vectorised or not.
 ///
@@ -17,6 +17,8 @@
 #include <type_traits>
 
 #include <xsimd/xsimd.hpp>
+
+#include "squall/core/complex_step_batch.hpp"
 
 namespace squall {
 
@@ -49,8 +51,8 @@ struct scalar_traits<xsimd::batch<double, A>> {
 };
 
 template <class A>
-struct scalar_traits<xsimd::batch<std::complex<double>, A>> {
-  using value_type = xsimd::batch<std::complex<double>, A>;
+struct scalar_traits<complex_step_batch<A>> {
+  using value_type = complex_step_batch<A>;
   using mask_type = xsimd::batch_bool<double, A>;  // decisions on the real parts
   static constexpr std::size_t lanes = xsimd::batch<double, A>::size;
   static constexpr bool is_complex = true;
@@ -85,7 +87,7 @@ inline xsimd::batch<double, A> real_part(const xsimd::batch<double, A>& x) {
 }
 
 template <class A>
-inline xsimd::batch<double, A> real_part(const xsimd::batch<std::complex<double>, A>& x) {
+inline xsimd::batch<double, A> real_part(const complex_step_batch<A>& x) {
   return x.real();
 }
 
@@ -119,9 +121,8 @@ inline xsimd::batch<double, A> select(const xsimd::batch_bool<double, A>& m,
 
 /// Complex batches: the mask is decided on the real parts (less, greater), both parts follow it.
 template <class A>
-inline xsimd::batch<std::complex<double>, A> select(const xsimd::batch_bool<double, A>& m,
-                                                    const xsimd::batch<std::complex<double>, A>& a,
-                                                    const xsimd::batch<std::complex<double>, A>& b) {
+inline complex_step_batch<A> select(const xsimd::batch_bool<double, A>& m, const complex_step_batch<A>& a,
+                                    const complex_step_batch<A>& b) {
   return {xsimd::select(m, a.real(), b.real()), xsimd::select(m, a.imag(), b.imag())};
 }
 
@@ -137,7 +138,7 @@ inline xsimd::batch<double, A> abs(const xsimd::batch<double, A>& x) {
 
 /// Lane by lane as the complex overload: the sign of the real part (not the modulus).
 template <class A>
-inline xsimd::batch<std::complex<double>, A> abs(const xsimd::batch<std::complex<double>, A>& x) {
+inline complex_step_batch<A> abs(const complex_step_batch<A>& x) {
   return select(x.real() < 0.0, -x, x);
 }
 
@@ -163,13 +164,11 @@ inline xsimd::batch<double, A> min(const xsimd::batch<double, A>& a,
 }
 
 template <class A>
-inline xsimd::batch<std::complex<double>, A> max(const xsimd::batch<std::complex<double>, A>& a,
-                                                 const xsimd::batch<std::complex<double>, A>& b) {
+inline complex_step_batch<A> max(const complex_step_batch<A>& a, const complex_step_batch<A>& b) {
   return select(a.real() < b.real(), b, a);
 }
 template <class A>
-inline xsimd::batch<std::complex<double>, A> min(const xsimd::batch<std::complex<double>, A>& a,
-                                                 const xsimd::batch<std::complex<double>, A>& b) {
+inline complex_step_batch<A> min(const complex_step_batch<A>& a, const complex_step_batch<A>& b) {
   return select(b.real() < a.real(), b, a);
 }
 
@@ -188,19 +187,13 @@ inline xsimd::batch<double, A> sqrt(const xsimd::batch<double, A>& x) {
   return xsimd::sqrt(x);
 }
 
-/// Complex batches: the principal branch (Kahan's
-/// form, as C99 csqrt, no cancellation): t = sqrt((|z| + |x|) / 2), then (t, y / 2t) for x >= 0 and
-/// (|y| / 2t, +-t) for x < 0; sqrt(0) = 0. |z| by sqrt(x^2 + y^2), exact to rounding
-/// for the kernels' arguments (|x| and |y| far from overflow and underflow: a complex
-/// step's y^2 underflows to 0 beside x^2, which is the rounded value anyway).
+/// Complex-step batches: sqrt(a + ib) = sqrt(a) + i b / (2 sqrt(a)) (complex_step_batch.hpp),
+/// the imaginary part 0 where a = 0 (as the principal branch's sqrt(0) = 0).
 template <class A>
-inline xsimd::batch<std::complex<double>, A> sqrt(const xsimd::batch<std::complex<double>, A>& z) {
+inline complex_step_batch<A> sqrt(const complex_step_batch<A>& z) {
   using R = xsimd::batch<double, A>;
-  const R x = z.real(), y = z.imag();
-  const R t = xsimd::sqrt(R(0.5) * (xsimd::sqrt(x * x + y * y) + xsimd::abs(x)));
-  const R u = xsimd::select(t == R(0.0), R(0.0), y / (R(2.0) * t));
-  const auto neg = x < R(0.0);
-  return {xsimd::select(neg, xsimd::abs(u), t), xsimd::select(neg, xsimd::copysign(t, y), u)};
+  const R s = xsimd::sqrt(z.real());
+  return {s, xsimd::select(s == R(0.0), R(0.0), (R(0.5) * z.imag()) / s)};
 }
 
 inline double pow(double x, double e) { return std::pow(x, e); }
@@ -212,9 +205,13 @@ inline xsimd::batch<double, A> pow(const xsimd::batch<double, A>& x, double e) {
   return xsimd::pow(x, xsimd::batch<double, A>(e));
 }
 
+/// Complex-step batches: a^e + i e a^(e-1) b, as e a^e b / a (a > 0: the ratios of
+/// densities and pressures the kernels raise to powers).
 template <class A>
-inline xsimd::batch<std::complex<double>, A> pow(const xsimd::batch<std::complex<double>, A>& x, double e) {
-  return xsimd::pow(x, xsimd::batch<std::complex<double>, A>(e));
+inline complex_step_batch<A> pow(const complex_step_batch<A>& x, double e) {
+  using R = xsimd::batch<double, A>;
+  const R p = xsimd::pow(x.real(), R(e));
+  return {p, R(e) * p * x.imag() / x.real()};
 }
 
 /// \brief x^e for x > 0 only (the ratios of densities and pressures): batches by
@@ -228,8 +225,10 @@ inline xsimd::batch<double, A> pow_positive(const xsimd::batch<double, A>& x, do
   return xsimd::exp2(xsimd::batch<double, A>(e) * xsimd::log2(x));
 }
 template <class A>
-inline xsimd::batch<std::complex<double>, A> pow_positive(const xsimd::batch<std::complex<double>, A>& x, double e) {
-  return xsimd::pow(x, xsimd::batch<std::complex<double>, A>(e));
+inline complex_step_batch<A> pow_positive(const complex_step_batch<A>& x, double e) {
+  using R = xsimd::batch<double, A>;
+  const R p = pow_positive(x.real(), e);
+  return {p, R(e) * p * x.imag() / x.real()};
 }
 
 inline double log(double x) { return std::log(x); }
@@ -240,8 +239,8 @@ inline xsimd::batch<double, A> log(const xsimd::batch<double, A>& x) {
 }
 
 template <class A>
-inline xsimd::batch<std::complex<double>, A> log(const xsimd::batch<std::complex<double>, A>& x) {
-  return xsimd::log(x);
+inline complex_step_batch<A> log(const complex_step_batch<A>& x) {
+  return {xsimd::log(x.real()), x.imag() / x.real()};
 }
 
 /// \brief True when every lane's real part is finite.

@@ -16,8 +16,8 @@ namespace squall {
 
 /// \brief The batch type a kernel over Real storage runs on: xsimd's widest double
 /// batch of the build (AVX2: 4 lanes, AVX-512: 8) for double; for std::complex<double>
-/// (complex steps) xsimd's batch of as many complex lanes, a batch of real parts and one
-/// of imaginary parts, loaded from and stored to the interleaved storage (the
+/// (complex steps) as many complex-step lanes (complex_step_batch: a batch of real parts
+/// and one of imaginary parts), loaded from and stored to the interleaved storage (the
 /// deinterleaving shuffles cost far less than running the kernels lane by lane, which
 /// made a complex iteration 7.7 times a real one); Real itself otherwise.
 template <class Real>
@@ -30,7 +30,7 @@ struct simd_of<double> {
 };
 template <>
 struct simd_of<std::complex<double>> {
-  using type = xsimd::batch<std::complex<double>>;
+  using type = complex_step_batch<>;
 };
 template <class Real>
 using simd_t = typename simd_of<Real>::type;
@@ -39,7 +39,7 @@ namespace detail {
 template <class T>
 struct is_complex_batch : std::false_type {};
 template <class A>
-struct is_complex_batch<xsimd::batch<std::complex<double>, A>> : std::true_type {};
+struct is_complex_batch<complex_step_batch<A>> : std::true_type {};
 
 /// \brief L interleaved complex values (re, im, re, im, ...) from p as a batch of real
 /// parts and one of imaginary parts, and back. Our own shuffles for AVX (4 lanes: two
@@ -47,7 +47,7 @@ struct is_complex_batch<xsimd::batch<std::complex<double>, A>> : std::true_type 
 /// xsimd 8's own complex load trips GCC's -Wmaybe-uninitialized; through a small array
 /// elsewhere.
 template <class A>
-inline xsimd::batch<std::complex<double>, A> load_complex(const std::complex<double>* p) {
+inline complex_step_batch<A> load_complex(const std::complex<double>* p) {
   using R = xsimd::batch<double, A>;
   constexpr std::size_t L = R::size;
   const double* d = reinterpret_cast<const double*>(p);  // [complex.numbers]: array of 2 doubles
@@ -73,7 +73,7 @@ inline xsimd::batch<std::complex<double>, A> load_complex(const std::complex<dou
   return {R::load_aligned(re), R::load_aligned(im)};
 }
 template <class A>
-inline void store_complex(std::complex<double>* p, const xsimd::batch<std::complex<double>, A>& x) {
+inline void store_complex(std::complex<double>* p, const complex_step_batch<A>& x) {
   using R = xsimd::batch<double, A>;
   constexpr std::size_t L = R::size;
   double* d = reinterpret_cast<double*>(p);
