@@ -14,7 +14,7 @@
 /// the V/dt in D (8 bytes), so a lagged matrix takes a new CFL number without the faces.
 ///
 /// The face derivatives dF/dQ_l, dF/dQ_r are exact (to round-off): the complex step
-/// (Squire & Trapp 1998) of the generic flux code on xsimd's batches of complex lanes,
+/// (Squire & Trapp 1998) of the generic flux code on complex-step batches (core/complex_step_batch.hpp),
 /// one column per lane (AVX2: 4 lanes, so 2 x 2 flux evaluations per face in 3D). At a boundary patch the ghost state is
 /// a function of the interior cell (slip wall and symmetry: the mirror state, far field:
 /// the Riemann-invariant state, extrapolation: the copy; boundary_conditions.hpp), and the
