@@ -201,6 +201,81 @@ TEST_CASE(
   CHECK(mut[B.idx(2, 0)] < 1e-3 * mu);
 }
 
+// ---- the wall lines in batches -------------------------------------------------------------
+
+TEST_CASE("Baldwin-Lomax wall lines: batches of neighbouring lines give the bits of one line at a time") {
+  // A curved 3D block, 7 cells along i (a batch of 4 lines and 3 single ones on the walls
+  // normal to j and k), walls on jmin, kmax (batched) and imin (one line at a time), a
+  // flow whose boundary-layer thickness changes with i and k (each lane's F_max at its
+  // own m) and a still corner (i, k <= 3: lines without shear beside lines with it in
+  // one batch). baldwin_lomax must equal wall_lines run over T = double line by line,
+  // in the same wall order, bit for bit.
+  const std::array<int, 3> n{7, 24, 9};
+  const auto B = test::mapped_block<3>(n, {0.0, 0.0, 0.0}, {1.0, 0.5, 1.0}, 0.03);
+  const double p_inf = 1.0 / (1.4 * 0.25);
+  cell_field<double, n_vars<3>> w(B.n_padded(), 1.0);
+  for (int k = -2; k < n[2] + 2; ++k)
+    for (int j = -2; j < n[1] + 2; ++j)
+      for (int i = -2; i < n[0] + 2; ++i) {
+        const int jj = j < 0 ? -1 - j : j;  // no-slip ghosts: the mirrored velocity, negated
+        const double sg = j < 0 ? -1.0 : 1.0;
+        const double t = std::tanh((jj + 0.5) / (3.0 + 0.4 * i + 0.3 * k));
+        const bool still = i <= 3 && k <= 3;
+        const double u = still ? 0.0 : 0.5 * t * (1.0 + 0.05 * std::sin(i + 2.0 * k));
+        const double v = still ? 0.0 : 0.02 * std::sin(0.3 * jj + i);
+        const double ww = still ? 0.0 : 0.05 * std::cos(0.5 * i - k) * t;
+        w.set(B.idx(i, j, k), state<double, 3>{1.0 + 0.01 * std::sin(i + jj + k), sg * u, sg * v, sg * ww,
+                                               p_inf * (1.0 + 0.02 * std::cos(jj))});
+      }
+  std::vector<bc_patch> walls(3);
+  walls[0].face = {1, 0};
+  walls[1].face = {2, 1};
+  walls[2].face = {0, 0};
+  for (auto& p : walls) p.type = bc_type::wall;
+  const auto mu = [&](const state<double, 3>& s) { return 1e-5 * std::pow(s[4] / (s[0] * p_inf), 0.7); };
+  const baldwin_lomax_constants k;
+  std::vector<double> mut;
+  baldwin_lomax<3>(B, walls, w, mu, mut, k);
+  // the reference: one line at a time
+  std::vector<double> om, ref(B.n_padded(), 0.0), dist(B.n_padded(), 1e300);
+  vorticity_magnitude<3>(B, w, om);
+  detail::bl::line_buffers<double> lb;
+  for (const auto& p : walls) {
+    const int out = p.face.side == 0 ? -1 : 1;
+    for_each_patch_cell(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc) {
+      detail::bl::wall_lines<double>(B, p.face.dir, out, c, fc, w, mu, om, k, dist, ref, lb);
+    });
+  }
+  int differ = 0, zero = 0, positive = 0;
+  for (int kk = 0; kk < n[2]; ++kk)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const std::size_t p = std::size_t(B.idx(i, j, kk));
+        differ += mut[p] != ref[p];
+        zero += mut[p] == 0.0;
+        positive += mut[p] > 0.0;
+      }
+  MESSAGE("cells with mu_t > 0: " << positive << ", = 0: " << zero << ", differing from one line at a time: " << differ);
+  CHECK(differ == 0);
+  CHECK(zero > 0);              // the still corner's lines
+  CHECK(positive > 7 * 24 * 6);  // the rest
+}
+
+TEST_CASE("van Driest damping: 1 - exp(x) to the bit, with exp skipped below x = -38") {
+  using T = simd_t<double>;
+  constexpr std::size_t L = lanes_v<T>;
+  for (int m = 0; m <= 5000; ++m) {
+    const double x = -50.0 * m / 5000.0;
+    const double expect = 1.0 - std::exp(x);
+    CHECK(detail::bl::van_driest(x) == expect);
+    std::array<double, L> a;
+    for (std::size_t l = 0; l < L; ++l) a[l] = x - 0.01 * double(l);  // lanes either side of -38
+    const auto d = detail::bl::lanes_of(detail::bl::van_driest(T::load_unaligned(a.data())));
+    for (std::size_t l = 0; l < L; ++l) CHECK(d[l] == 1.0 - std::exp(a[l]));
+  }
+  CHECK(1.0 - std::exp(-38.0) == 1.0);
+}
+
 // ---- the wake form ----------------------------------------------------------------------
 
 namespace {

@@ -46,6 +46,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -175,25 +176,33 @@ struct parabola {
   Real a, y_s, f_s;
 };
 template <class Real>
-parabola<Real> parabola_at(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
-  const Real y0 = y[m - 1], y1 = y[m], y2 = y[m + 1];
-  const Real d01 = (F[m] - F[m - 1]) / (y1 - y0);
-  const Real a = ((F[m + 1] - F[m]) / (y2 - y1) - d01) / (y2 - y0);
+parabola<Real> parabola_of(const Real& y0, const Real& y1, const Real& y2, const Real& f0, const Real& f1,
+                           const Real& f2) {
+  const Real d01 = (f1 - f0) / (y1 - y0);
+  const Real a = ((f2 - f1) / (y2 - y1) - d01) / (y2 - y0);
   const Real ys = Real(0.5) * (y0 + y1) - d01 / (Real(2.0) * a);
-  return {a, ys, F[m - 1] + d01 * (ys - y0) + a * (ys - y0) * (ys - y1)};
+  return {a, ys, f0 + d01 * (ys - y0) + a * (ys - y0) * (ys - y1)};
+}
+template <class Real>
+parabola<Real> parabola_at(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
+  return parabola_of(y[m - 1], y[m], y[m + 1], F[m - 1], F[m], F[m + 1]);
 }
 
-/// (y_max, F_max): the vertex of the parabola through the largest F (at m) and its two
-/// neighbours, y_max to second order instead of to the nearest cell centre; the cell
-/// values where the three are not concave, not monotone in y (a wake's centre) or m is
-/// an end of the line.
-template <class Real>
-std::pair<Real, Real> peak(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
-  if (m > 0 && m + 1 < y.size() && to_double(y[m] - y[m - 1]) * to_double(y[m + 1] - y[m]) > 0.0) {
-    const auto pb = parabola_at(y, F, m);
+/// (y_max, F_max): the vertex of the parabola through the largest F (at m of a line of
+/// n values y(i), F(i)) and its two neighbours, y_max to second order instead of to the
+/// nearest cell centre; the cell values where the three are not concave, not monotone
+/// in y (a wake's centre) or m is an end of the line.
+template <class Real, class Y, class G>
+std::pair<Real, Real> peak_of(Y&& y, G&& F, std::size_t m, std::size_t n) {
+  if (m > 0 && m + 1 < n && to_double(y(m) - y(m - 1)) * to_double(y(m + 1) - y(m)) > 0.0) {
+    const auto pb = parabola_of<Real>(y(m - 1), y(m), y(m + 1), F(m - 1), F(m), F(m + 1));
     if (less(pb.a, Real(0.0))) return {pb.y_s, pb.f_s};
   }
-  return {y[m], F[m]};
+  return {y(m), F(m)};
+}
+template <class Real>
+std::pair<Real, Real> peak(const std::vector<Real>& y, const std::vector<Real>& F, std::size_t m) {
+  return peak_of<Real>([&](std::size_t i) { return y[i]; }, [&](std::size_t i) { return F[i]; }, m, y.size());
 }
 
 /// The inner and outer eddy viscosities at distance y with mixing length l (Eq. of the
@@ -214,6 +223,214 @@ void claim(std::vector<double>& dist, std::vector<Real>& mut, std::size_t c, dou
   if (y < dist[c]) {
     dist[c] = y;
     mut[c] = v;
+  }
+}
+
+
+// ---- the wall lines, several at once ------------------------------------------------
+// Neighbouring lines of a wall normal to j or k are contiguous along i, so the line
+// kernel below runs on xsimd batches, one line per lane, with each lane's operations
+// those of the one-line kernel (T = Real): the same bits whichever way a line runs.
+// What differs per lane (the largest F, the parabola through it) is taken lane by lane.
+
+/// The lanes of x as plain values (double lanes for a batch; x itself for a scalar).
+template <class T>
+using lane_value_t = std::conditional_t<is_batch_v<T>, double, T>;
+template <class T>
+std::array<lane_value_t<T>, lanes_v<T>> lanes_of(const T& x) {
+  std::array<lane_value_t<T>, lanes_v<T>> a;
+  if constexpr (is_batch_v<T>)
+    x.store_unaligned(a.data());
+  else
+    a[0] = x;
+  return a;
+}
+template <class T>
+T from_lanes(const std::array<lane_value_t<T>, lanes_v<T>>& a) {
+  if constexpr (is_batch_v<T>)
+    return T::load_unaligned(a.data());
+  else
+    return a[0];
+}
+
+inline bool mask_or(bool a, bool b) { return a || b; }
+template <class A>
+xsimd::batch_bool<double, A> mask_or(const xsimd::batch_bool<double, A>& a, const xsimd::batch_bool<double, A>& b) {
+  return a | b;
+}
+
+/// The van Driest damping D = 1 - exp(x), x = -y+ / A+, with the C library's exp lane
+/// by lane (xsimd's exp rounds differently). Where x < -38 (every lane of a batch),
+/// exp(x) < 3.2e-17 < 2^-54, half the spacing of the doubles below 1, so 1 - exp(x)
+/// rounds to 1 exactly and exp is skipped: the same bits (doubles only; a complex step
+/// keeps exp for its imaginary part).
+template <class T>
+T van_driest(const T& x) {
+  if constexpr (is_batch_v<T>) {
+    if (xsimd::all(x < T(-38.0))) return T(1.0);
+    auto a = lanes_of(x);
+    for (auto& v : a) v = std::exp(v);
+    return T(1.0) - from_lanes<T>(a);
+  } else if constexpr (std::is_same_v<T, double>) {
+    if (x < -38.0) return 1.0;
+    return 1.0 - std::exp(x);
+  } else {
+    return T(1.0) - exp_(x);
+  }
+}
+
+/// claim for the lanes of a batch (consecutive cells from c) or one cell.
+template <class T, class Real>
+void claim_lanes(std::vector<double>& dist, std::vector<Real>& mut, std::ptrdiff_t c, const T& y, const T& v) {
+  if constexpr (is_batch_v<T>) {
+    static_assert(std::is_same_v<Real, double>, "batches of wall lines are for double blocks");
+    const T dc = T::load_unaligned(dist.data() + c);
+    const auto nearer = y < dc;
+    select(nearer, y, dc).store_unaligned(dist.data() + c);
+    select(nearer, v, T::load_unaligned(mut.data() + c)).store_unaligned(mut.data() + c);
+  } else {
+    claim(dist, mut, std::size_t(c), to_double(y), v);
+  }
+}
+
+/// The per-cell values of the lines in work (kept between lines: no allocation per line).
+template <class T>
+struct line_buffers {
+  std::vector<T> y, rho, om, speed2, damp, F;
+  void resize(std::size_t n) {
+    for (auto* v : {&y, &rho, &om, &speed2, &damp, &F}) v->resize(n);
+  }
+};
+
+/// mu_t on the lines leaving wall face fc (cell c) of direction d (out: -1 on a min
+/// face) and, for a batch T, the lanes_v<T> - 1 faces after it along i, claimed into
+/// mut where no nearer wall's line was (baldwin_lomax's wall pass).
+template <class T, int Dim, class Real, class MuFn>
+void wall_lines(const block<Dim, Real>& B, int d, int out, const std::array<int, 3>& c,
+                const std::array<int, 3>& fc, const cell_field<Real, n_vars<Dim>>& w, MuFn& mu,
+                const std::vector<Real>& om, const baldwin_lomax_constants& k, std::vector<double>& dist,
+                std::vector<Real>& mut, line_buffers<T>& lb) {
+  constexpr std::size_t L = lanes_v<T>;
+  const std::ptrdiff_t s = B.stride(d) * out;  // towards the wall / ghosts
+  const std::size_t nline = std::size_t(B.n(d));
+  const std::ptrdiff_t i1 = B.idx(c), fp = B.idx(fc);
+  auto node = [&](int i, int j, int kk) {
+    vec<T, Dim> x;
+    const std::size_t q = B.node_idx(i, j, kk);
+    for (int e = 0; e < Dim; ++e) x[e] = simd_load<T>(B.coords(e).data() + q);
+    return x;
+  };
+  // wall: unit normal into the fluid, face centre (block::face_centre's sum), face velocity
+  vec<T, Dim> S;
+  for (int e = 0; e < Dim; ++e) S[e] = simd_load<T>(B.face_component(d, e).data() + fp);
+  const T area = norm(S);
+  vec<T, Dim> nrm;
+  for (int e = 0; e < Dim; ++e) nrm[e] = T(double(-out)) * S[e] / area;
+  vec<T, Dim> xf;
+  {
+    const auto corners = B.face_nodes(d, fc[0], fc[1], fc[2]);
+    constexpr int nc = Dim == 3 ? 4 : 2;
+    for (auto& x : xf) x = T(0.0);
+    for (int a = 0; a < nc; ++a) xf += node(corners[a][0], corners[a][1], corners[a][2]);
+    xf = T(1.0 / nc) * xf;
+  }
+  vec<T, Dim> uw;
+  for (int e = 0; e < Dim; ++e)
+    uw[e] = T(0.5) * (simd_load<T>(w.data(std::size_t(1 + e)) + i1) + simd_load<T>(w.data(std::size_t(1 + e)) + i1 + s));
+  // wall shear from the first cell: mu_w |u_t - u_w,t| / y_1
+  const auto w1 = load_cells<T>(w, i1);
+  vec<T, Dim> du;
+  for (int e = 0; e < Dim; ++e) du[e] = w1[1 + e] - uw[e];
+  const T dun = dot(du, nrm);
+  for (int e = 0; e < Dim; ++e) du[e] -= dun * nrm[e];
+  lb.resize(nline);
+  for (std::size_t m = 0; m < nline; ++m) {
+    std::array<int, 3> cm = c;
+    cm[d] -= out * int(m);
+    const std::ptrdiff_t pm = i1 - std::ptrdiff_t(m) * s;
+    // the cell centre: the mean of its nodes in block::cell_centre's order
+    vec<T, Dim> xc;
+    for (auto& x : xc) x = T(0.0);
+    for (int kc = 0; kc < (Dim == 3 ? 2 : 1); ++kc)
+      for (int b = 0; b < 2; ++b)
+        for (int a = 0; a < 2; ++a) xc += node(cm[0] + a, cm[1] + b, cm[2] + kc);
+    xc = T(1.0 / (Dim == 3 ? 8 : 4)) * xc;
+    T ym(0.0);
+    for (int e = 0; e < Dim; ++e) ym += (xc[e] - xf[e]) * nrm[e];
+    lb.y[m] = abs(ym);
+    lb.rho[m] = simd_load<T>(w.data(0) + pm);
+    T sp(0.0);
+    for (int e = 0; e < Dim; ++e) {
+      const T u = simd_load<T>(w.data(std::size_t(1 + e)) + pm);
+      sp += (u - uw[e]) * (u - uw[e]);
+    }
+    lb.speed2[m] = sp;
+    lb.om[m] = simd_load<T>(om.data() + pm);
+  }
+  std::array<lane_value_t<T>, L> mu_l;  // mu(w) takes one state: lane by lane (once per line)
+  for (std::size_t l = 0; l < L; ++l) mu_l[l] = mu(w.get(i1 + std::ptrdiff_t(l)));
+  const T mu_w = from_lanes<T>(mu_l);
+  const T tau_w = mu_w * sqrt(dot(du, du)) / lb.y[0];
+  const T yplus_scale = sqrt(w1[0] * tau_w) / mu_w;  // y+ = y sqrt(rho_w tau_w) / mu_w
+  // F(y), its maximum (the first of equal ones) and the largest speed: the square root of
+  // the largest square (sqrt is monotone: the bits of the largest root; a complex step
+  // takes the first of equal real parts of the squares, not of the roots)
+  using index_type = std::conditional_t<is_batch_v<T>, T, std::size_t>;  // exact in double lanes
+  index_type m_max(0);
+  T f_top(0.0);  // F at m_max
+  T u2_dif = lb.speed2[0];
+  for (std::size_t m = 0; m < nline; ++m) {
+    lb.damp[m] = van_driest(-lb.y[m] * yplus_scale / T(k.a_plus));
+    lb.F[m] = lb.y[m] * lb.om[m] * lb.damp[m];
+    if (m == 0) {
+      f_top = lb.F[0];
+    } else {
+      const auto g = greater(lb.F[m], f_top);
+      f_top = select(g, lb.F[m], f_top);
+      if constexpr (is_batch_v<T>)
+        m_max = select(g, T(double(m)), m_max);
+      else if (g)
+        m_max = m;
+    }
+    u2_dif = max(u2_dif, lb.speed2[m]);
+  }
+  const T u_dif = sqrt(u2_dif);
+  // the parabola through each line's peak (lane by lane: the peaks are at different m)
+  std::array<lane_value_t<T>, L> ym_l, fm_l;
+  {
+    std::array<std::size_t, L> mm;
+    if constexpr (is_batch_v<T>) {
+      const auto md = lanes_of(m_max);
+      for (std::size_t l = 0; l < L; ++l) mm[l] = std::size_t(md[l]);
+    } else {
+      mm[0] = m_max;
+    }
+    std::array<std::array<lane_value_t<T>, L>, 3> yl, fl;
+    for (std::size_t l = 0; l < L; ++l) {
+      const std::size_t m = mm[l];
+      const std::size_t m0 = m > 0 ? m - 1 : 0;
+      for (std::size_t q = 0; q < 3; ++q) {  // the line's values at m - 1, m, m + 1 where they exist
+        const std::size_t mq = std::min(m0 + q, nline - 1);
+        yl[q] = lanes_of(lb.y[mq]);
+        fl[q] = lanes_of(lb.F[mq]);
+      }
+      const auto at = [&](const std::array<std::array<lane_value_t<T>, L>, 3>& v) {
+        return [&v, m0, l](std::size_t i) { return v[i - m0][l]; };
+      };
+      const auto [ymax, fmax] = peak_of<lane_value_t<T>>(at(yl), at(fl), m, nline);
+      ym_l[l] = ymax;
+      fm_l[l] = fmax;
+    }
+  }
+  const T y_max = from_lanes<T>(ym_l), f_max = from_lanes<T>(fm_l);
+  const auto shear = greater(f_max, T(0.0));  // none on a line: mu_t 0 where it is nearest
+  const T f_wake = min(y_max * f_max, T(k.c_wk) * y_max * u_dif * u_dif / f_max);
+  auto outer = greater(T(0.0), T(0.0));  // false in every lane
+  for (std::size_t m = 0; m < nline; ++m) {
+    const T l = T(k.kappa) * lb.y[m] * lb.damp[m];
+    const auto [inner, outer_v] = layers(k, lb.rho[m], l, lb.om[m], lb.y[m], y_max, f_wake);
+    outer = mask_or(outer, greater(inner, outer_v));
+    claim_lanes(dist, mut, i1 - std::ptrdiff_t(m) * s, lb.y[m], select(shear, select(outer, outer_v, inner), T(0.0)));
   }
 }
 
@@ -280,79 +497,44 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   thread_local std::vector<Real> om;
   vorticity_magnitude<Dim>(B, w, om);
   const auto n = B.n_cells();
-  std::vector<Real> y, F, rho, speed2, damp;
-  std::vector<std::ptrdiff_t> cells;
+  // the wall lines: for a wall normal to j or k, lanes_v neighbouring lines at a time
+  // (contiguous along i) on xsimd batches (double blocks), the rest one by one; the
+  // patch's cells as for_each_patch_cell visits them
+  using lines_t = std::conditional_t<std::is_same_v<Real, double>, simd_t<double>, Real>;
+  constexpr int L = int(lanes_v<lines_t>);
+  detail::bl::line_buffers<lines_t> lb_lanes;
+  detail::bl::line_buffers<Real> lb_one;
   for (const auto& p : walls) {
     const int d = p.face.dir;
-    const int out = p.face.side == 0 ? -1 : 1;  // towards the wall / ghosts
-    const std::ptrdiff_t s = B.stride(d) * out;
-    const int nline = n[d];
-    for_each_patch_cell(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc) {
-      const std::ptrdiff_t i1 = B.idx(c), fp = B.idx(fc);
-      // wall: unit normal into the fluid, face centre, face velocity
-      const auto S = B.face_vector(d, fp);
-      const Real area = norm(S);
-      vec<Real, Dim> nrm;
-      for (int e = 0; e < Dim; ++e) nrm[e] = Real(-out) * S[e] / area;
-      const auto xf = B.face_centre(d, fc[0], fc[1], fc[2]);
-      vec<Real, Dim> uw;
-      for (int e = 0; e < Dim; ++e) uw[e] = Real(0.5) * (w(1 + e, i1) + w(1 + e, i1 + s));
-      // wall shear from the first cell: mu_w |u_t - u_w,t| / y_1
-      const auto w1 = w.get(i1);
-      vec<Real, Dim> du;
-      for (int e = 0; e < Dim; ++e) du[e] = w1[1 + e] - uw[e];
-      const Real dun = dot(du, nrm);
-      for (int e = 0; e < Dim; ++e) du[e] -= dun * nrm[e];
-      y.clear();
-      F.clear();
-      rho.clear();
-      speed2.clear();
-      cells.clear();
-      for (int m = 0; m < nline; ++m) {
-        std::array<int, 3> cm = c;
-        cm[d] -= out * m;
-        const std::ptrdiff_t pm = B.idx(cm);
-        const auto xc = B.cell_centre(cm[0], cm[1], cm[2]);
-        Real ym(0.0);
-        for (int e = 0; e < Dim; ++e) ym += (xc[e] - xf[e]) * nrm[e];
-        y.push_back(abs(ym));
-        rho.push_back(w(0, pm));
-        Real sp(0.0);
-        for (int e = 0; e < Dim; ++e) sp += (w(1 + e, pm) - uw[e]) * (w(1 + e, pm) - uw[e]);
-        speed2.push_back(sp);
-        cells.push_back(pm);
-      }
-      const Real mu_w = mu(w1);
-      const Real tau_w = mu_w * sqrt(dot(du, du)) / y[0];
-      const Real yplus_scale = sqrt(w1[0] * tau_w) / mu_w;  // y+ = y sqrt(rho_w tau_w) / mu_w
-      // F(y), its maximum and the largest speed: the square root of the largest square
-      // (sqrt is monotone: the bits of the largest root; a complex step takes the first
-      // of equal real parts of the squares, not of the roots)
-      std::size_t m_max = 0;
-      Real u2_dif = speed2[0];
-      damp.resize(y.size());
-      for (std::size_t m = 0; m < y.size(); ++m) {
-        damp[m] = Real(1.0) - detail::bl::exp_(-y[m] * yplus_scale / Real(k.a_plus));
-        F.push_back(y[m] * om[cells[m]] * damp[m]);
-        if (greater(F[m], F[m_max])) m_max = m;
-        u2_dif = max(u2_dif, speed2[m]);
-      }
-      const Real u_dif = sqrt(u2_dif);
-      const auto [y_max, f_max] = detail::bl::peak(y, F, m_max);
-      if (!(to_double(f_max) > 0.0)) {  // no shear on this line: mu_t 0 where it is nearest
-        for (std::size_t m = 0; m < y.size(); ++m)
-          detail::bl::claim(dist, mut, std::size_t(cells[m]), to_double(y[m]), Real(0.0));
-        return;
-      }
-      const Real f_wake = min(y_max * f_max, Real(k.c_wk) * y_max * u_dif * u_dif / f_max);
-      bool outer = false;
-      for (std::size_t m = 0; m < y.size(); ++m) {
-        const Real l = Real(k.kappa) * y[m] * damp[m];
-        const auto [inner, outer_v] = detail::bl::layers(k, rho[m], l, om[cells[m]], y[m], y_max, f_wake);
-        if (!outer && greater(inner, outer_v)) outer = true;
-        detail::bl::claim(dist, mut, std::size_t(cells[m]), to_double(y[m]), outer ? outer_v : inner);
-      }
-    });
+    const int out = p.face.side == 0 ? -1 : 1;
+    const auto t = tangential_dirs(d);
+    int lo[2], hi[2];
+    for (int q = 0; q < 2; ++q) {
+      const int nt = (q == 1 && Dim == 2) ? 1 : n[t[q]];
+      const auto& r = p.cells[q];
+      lo[q] = (r[1] < r[0] || (q == 1 && Dim == 2)) ? 0 : r[0];
+      hi[q] = (r[1] < r[0] || (q == 1 && Dim == 2)) ? nt - 1 : r[1];
+    }
+    for (int b = lo[1]; b <= hi[1]; ++b) {
+      std::array<int, 3> c{0, 0, 0};
+      c[d] = p.face.side == 0 ? 0 : n[d] - 1;
+      c[t[1]] = b;
+      auto lines = [&](auto tag, int a) {
+        using T = decltype(tag);
+        std::array<int, 3> ca = c;
+        ca[t[0]] = a;
+        std::array<int, 3> fc = ca;
+        fc[d] += p.face.side;
+        if constexpr (is_batch_v<T>)
+          detail::bl::wall_lines<T>(B, d, out, ca, fc, w, mu, om, k, dist, mut, lb_lanes);
+        else
+          detail::bl::wall_lines<T>(B, d, out, ca, fc, w, mu, om, k, dist, mut, lb_one);
+      };
+      int a = lo[0];
+      if (L > 1 && t[0] == 0)
+        for (; a + L <= hi[0] + 1; a += L) lines(lines_t{}, a);
+      for (; a <= hi[0]; ++a) lines(Real{}, a);
+    }
   }
   // wakes (Baldwin & Lomax 1978, outer formulation in wakes): on the lines crossing a
   // wake centreline, y from the centreline, F(y) = y |omega| (the exponential damping
@@ -378,7 +560,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   if (k.wake_form && !wakes.empty()) {
     thread_local std::vector<double> dwall;  // the walls' distances only (scratch, as dist)
     dwall = dist;
-    std::vector<Real> ys, sps, yc;
+    std::vector<Real> ys, sps, yc, F;
     std::vector<std::ptrdiff_t> cs;
     for (const auto& wk : wakes) {
       // the flow must leave the wall's edge along the centreline (real parts)
@@ -446,7 +628,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
           }
         }
         yc.resize(nl);
-        F.resize(nl);  // the wall pass's buffer
+        F.resize(nl);
         for (std::size_t m = 0; m < nl; ++m) {
           yc[m] = abs(ys[m] - s0);
           F[m] = yc[m] * om[std::size_t(cs[m])];
