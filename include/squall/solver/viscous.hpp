@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "squall/core/simd_access.hpp"
@@ -32,6 +33,34 @@ std::array<bool, 3> viscous_directions(int b, const std::vector<bc_patch>& patch
   return on;
 }
 
+namespace detail {
+
+/// \brief A thread's two rolling rows of cell viscosities (viscous_residual): lo the
+/// row below the faces, hi the row above, for the faces i0 <= i < i1 of row id of the
+/// line set key = (d, the other index, i0, i1).
+template <class Real>
+struct mu_rows {
+  std::vector<Real> lo, hi;
+  std::array<int, 4> key{-1, -1, -1, -1};
+  int id = -1;
+};
+
+/// \brief mu[i - i0] = c.mu(w) of the cells p_row + i, i0 <= i < i1 (batches along i).
+template <int Dim, class Real>
+void cell_mu_row(const viscous_coefficients& c, const cell_field<Real, n_vars<Dim>>& w, std::ptrdiff_t p_row,
+                 int i0, int i1, std::vector<Real>& mu) {
+  for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
+    using T = decltype(tag);
+    state<T, Dim> ws;
+    ws[0] = simd_load<T>(w.data(0) + p_row + i);
+    ws[Dim + 1] = simd_load<T>(w.data(std::size_t(Dim + 1)) + p_row + i);
+    for (int e = 1; e <= Dim; ++e) ws[std::size_t(e)] = T(0.0);  // unused by mu
+    simd_store(mu.data() + (i - i0), c.mu<Dim>(ws));
+  });
+}
+
+}  // namespace detail
+
 /// \brief Add the viscous residual -sum H_v . S of block B to r and 2 nu to the face
 /// radii lam along the directions `on`; mut (padded, or null) is the eddy viscosity.
 /// The halos of w (and of mut) must be filled.
@@ -49,10 +78,31 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
       // inviscid residual: batch for double, lane by lane for the tail and complex);
       // a row's faces add to distinct cells, and each cell takes its two terms in the
       // order of the line loop below (face d - 1/2 before d + 1/2)
+      //
+      // Sutherland's law once per cell, not once per face side: the cells' mu of the
+      // row below (id - 1) and of this row in two rolling per-thread row buffers; a
+      // thread visits the rows of one (k, or j for faces along k; 2D: a chunk of i)
+      // from id = 0 upwards (for_each_face_row), so the row below is the previous row's
+      // upper one, and the first row of each call starts afresh. mu is elementwise
+      // (no sum of products to contract), so the bits are those of the per-face law.
       using B_t = simd_t<Real>;
       for_each_face_row(B, d, int(lanes_v<B_t>), [&](int j, int k, int i0, int i1) {
         const std::ptrdiff_t p0 = B.idx(0, j, k);
         const int id = d == 1 ? j : k;
+        thread_local detail::mu_rows<Real> rows;
+        const std::array<int, 4> key{d, d == 1 ? k : j, i0, i1};
+        if (id > 0 && rows.key == key && rows.id + 1 == id) {
+          std::swap(rows.lo, rows.hi);
+        } else {
+          rows.lo.resize(std::size_t(i1 - i0));
+          detail::cell_mu_row<Dim>(c, w, p0 - s, i0, i1, rows.lo);
+        }
+        rows.hi.resize(std::size_t(i1 - i0));
+        detail::cell_mu_row<Dim>(c, w, p0, i0, i1, rows.hi);
+        rows.key = key;
+        rows.id = id;
+        const Real* mu_lo = rows.lo.data();
+        const Real* mu_hi = rows.hi.data();
         for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
           using T = decltype(tag);
           const std::ptrdiff_t p = p0 + i;
@@ -61,6 +111,7 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
           for (int e = 0; e < Dim; ++e) S[e] = simd_load<T>(B.face_component(d, e).data() + p);
           const T vol = T(0.5) * (simd_load<T>(B.volume().data() + p - s) + simd_load<T>(B.volume().data() + p));
           const auto f = thin_layer_flux<Dim>(c, load_cells<T>(w, p - s), load_cells<T>(w, p),
+                                              simd_load<T>(mu_lo + (i - i0)), simd_load<T>(mu_hi + (i - i0)),
                                               mut ? simd_load<T>(mut->data() + p - s) : zero,
                                               mut ? simd_load<T>(mut->data() + p) : zero, S, vol);
           if (id > 0)

@@ -122,14 +122,17 @@ struct viscous_face_result {
 };
 
 /// \brief Thin-layer viscous flux through a face of area vector S between primitive
-/// states wl and wr, eddy viscosities mut_l, mut_r, mean cell volume vol (see the file
-/// comment). Kernel: generic over double, std::complex<double> and xsimd batches.
+/// states wl and wr with molecular viscosities mu_l = c.mu(wl), mu_r = c.mu(wr) (given,
+/// so a face loop can evaluate Sutherland's law once per cell, not once per face side),
+/// eddy viscosities mut_l, mut_r, mean cell volume vol (see the file comment). Kernel:
+/// generic over double, std::complex<double> and xsimd batches.
 template <int Dim, class T>
 viscous_face_result<T, Dim> thin_layer_flux(const viscous_coefficients& c, const state<T, Dim>& wl,
-                                            const state<T, Dim>& wr, const T& mut_l, const T& mut_r,
-                                            const vec<T, Dim>& S, const T& vol) {
+                                            const state<T, Dim>& wr, const T& mu_l, const T& mu_r,
+                                            const T& mut_l, const T& mut_r, const vec<T, Dim>& S,
+                                            const T& vol) {
   const T half(0.5);
-  const T mu = half * (c.mu<Dim>(wl) + c.mu<Dim>(wr));
+  const T mu = half * (mu_l + mu_r);
   const T mut = half * (mut_l + mut_r);
   const T mu_eff = mu + mut;
   const T k_eff = mu / T(c.prandtl) + mut / T(c.prandtl_turbulent);  // mu cp / Pr over cp
@@ -154,6 +157,14 @@ viscous_face_result<T, Dim> thin_layer_flux(const viscous_coefficients& c, const
   const T rho = half * (wl[0] + wr[0]);
   out.nu = max(T(4.0 / 3.0) * mu_eff, T(c.gamma) * k_eff) * s2 * inv_v / rho;
   return out;
+}
+
+/// \brief The thin-layer flux as above, the molecular viscosities from the states.
+template <int Dim, class T>
+viscous_face_result<T, Dim> thin_layer_flux(const viscous_coefficients& c, const state<T, Dim>& wl,
+                                            const state<T, Dim>& wr, const T& mut_l, const T& mut_r,
+                                            const vec<T, Dim>& S, const T& vol) {
+  return thin_layer_flux<Dim>(c, wl, wr, c.mu<Dim>(wl), c.mu<Dim>(wr), mut_l, mut_r, S, vol);
 }
 
 }  // namespace squall
