@@ -3,15 +3,19 @@
 /// (consistency, the exact flux of linear profiles, rotational invariance, complex step
 /// versus finite differences, batch lanes), the no-slip ghost state, and planar
 /// compressible Couette flow with Sutherland's law against its closed form, converging
-/// at second order.
+/// at second order; the block residual against the face-by-face kernel.
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <utility>
 #include <vector>
 
+#include "mapped_grid.hpp"
 #include "scalar_types.hpp"
 #include "squall/gas/viscosity.hpp"
 #include "squall/mesh/generators.hpp"
@@ -210,6 +214,107 @@ TEST_CASE("thin-layer flux: every batch lane equals the double kernel") {
       CHECK(lane(fb.flux[v], a) == doctest::Approx(f.flux[v]).epsilon(1e-14));
     CHECK(lane(fb.nu, a) == doctest::Approx(f.nu).epsilon(1e-14));
   }
+}
+
+namespace {
+
+/// The viscous residual of block B with the thin-layer terms along every direction, face
+/// by face with the double kernel (c.mu of both sides at every face), in the serial order.
+template <int Dim>
+void residual_face_by_face(const viscous_coefficients& c, const block<Dim>& B, const cell_field<double, n_vars<Dim>>& w,
+                           const std::vector<double>& mut, cell_field<double, n_vars<Dim>>& r,
+                           std::array<std::vector<double>, Dim>& lam) {
+  const int nk = Dim == 3 ? B.n(2) : 1;
+  for (int d = 0; d < Dim; ++d) {
+    const std::ptrdiff_t s = B.stride(d);
+    for (int k = 0; k < nk + (d == 2); ++k)
+      for (int j = 0; j < B.n(1) + (d == 1); ++j)
+        for (int i = 0; i < B.n(0) + (d == 0); ++i) {
+          const std::ptrdiff_t p = B.idx(i, j, k);
+          const int id = d == 0 ? i : d == 1 ? j : k;
+          const auto f = thin_layer_flux<Dim>(c, w.get(p - s), w.get(p), mut[std::size_t(p - s)], mut[std::size_t(p)],
+                                              B.face_vector(d, p), 0.5 * (B.volume(p - s) + B.volume(p)));
+          for (std::size_t v = 0; v < n_vars<Dim>; ++v) {
+            if (id > 0) r(v, p - s) -= f.flux[v];
+            if (id < B.n(d)) r(v, p) += f.flux[v];
+          }
+          lam[std::size_t(d)][std::size_t(p)] += 2.0 * f.nu;
+        }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("viscous residual: Sutherland's law once per cell gives the face-by-face residual, nothing carries over between calls") {
+  // viscous_residual keeps each cell's mu for its second face (a row buffer along j and
+  // k, the previous face along i); on curved 2D and 3D blocks (7 cells along i: a batch
+  // and a tail) with the terms along every direction it must give the residual of the
+  // face-by-face kernel (to the batch kernel's rounding), and the same bits when
+  // evaluated again after a call on another state and another block.
+  const auto c = coefficients(500.0, 0.5);
+  auto run = [&](auto dim_tag) {
+    constexpr int Dim = decltype(dim_tag)::value;
+    const std::array<int, 3> n{7, 6, Dim == 3 ? 5 : 1};
+    svec<double, Dim> lo{}, len{};
+    for (int d = 0; d < Dim; ++d) len[d] = 1.0;
+    const auto B = test::mapped_block<Dim>(n, lo, len, 0.04);
+    const auto other = test::mapped_block<Dim>({5, 9, Dim == 3 ? 4 : 1}, lo, len, 0.02);
+    auto field = [](const block<Dim>& b, double phase) {
+      cell_field<double, n_vars<Dim>> w(b.n_padded(), 1.0);
+      std::vector<double> mut(b.n_padded(), 0.0);
+      for (std::size_t p = 0; p < b.n_padded(); ++p) {
+        const double x = double(p) + phase;
+        state<double, Dim> s;
+        s[0] = 1.0 + 0.2 * std::sin(0.37 * x);
+        for (int d = 0; d < Dim; ++d) s[std::size_t(1 + d)] = 0.3 * std::cos(0.11 * x + d);
+        s[Dim + 1] = (1.0 + 0.3 * std::sin(0.23 * x)) / (1.4 * 0.25);
+        w.set(std::ptrdiff_t(p), s);
+        mut[p] = 0.01 * (1.0 + std::sin(0.07 * x));
+      }
+      return std::pair{w, mut};
+    };
+    const std::array<bool, 3> on{true, true, Dim == 3};
+    auto residual = [&](const block<Dim>& b, const cell_field<double, n_vars<Dim>>& w, const std::vector<double>& mut) {
+      std::pair<cell_field<double, n_vars<Dim>>, std::array<std::vector<double>, Dim>> out{
+          cell_field<double, n_vars<Dim>>(b.n_padded(), 0.0), {}};
+      for (auto& l : out.second) l.assign(b.n_padded(), 0.0);
+      viscous_residual<Dim>(c, b, w, on, &mut, out.first, out.second);
+      return out;
+    };
+    const auto [w, mut] = field(B, 0.0);
+    const auto [w2, mut2] = field(other, 3.0);
+    const auto first = residual(B, w, mut);
+    cell_field<double, n_vars<Dim>> ref(B.n_padded(), 0.0);
+    std::array<std::vector<double>, Dim> lam_ref;
+    for (auto& l : lam_ref) l.assign(B.n_padded(), 0.0);
+    residual_face_by_face<Dim>(c, B, w, mut, ref, lam_ref);
+    double scale = 0.0, worst = 0.0, worst_lam = 0.0;
+    for (std::size_t p = 0; p < B.n_padded(); ++p)
+      for (std::size_t v = 0; v < n_vars<Dim>; ++v) scale = std::max(scale, std::fabs(ref(v, std::ptrdiff_t(p))));
+    for (std::size_t p = 0; p < B.n_padded(); ++p) {
+      for (std::size_t v = 0; v < n_vars<Dim>; ++v)
+        worst = std::max(worst, std::fabs(first.first(v, std::ptrdiff_t(p)) - ref(v, std::ptrdiff_t(p))) / scale);
+      for (int d = 0; d < Dim; ++d)
+        worst_lam = std::max(worst_lam, std::fabs(first.second[std::size_t(d)][p] - lam_ref[std::size_t(d)][p]) /
+                                            std::max(1e-300, std::fabs(lam_ref[std::size_t(d)][p])));
+    }
+    MESSAGE(Dim << "D: residual scale " << scale << ", worst difference / scale " << worst << ", face radii "
+                << worst_lam);
+    CHECK(scale > 0.0);
+    CHECK(worst < 1e-13);
+    CHECK(worst_lam < 1e-13);
+    residual(other, w2, mut2);  // another block and state in between
+    const auto again = residual(B, w, mut);
+    int differ = 0;
+    for (std::size_t p = 0; p < B.n_padded(); ++p) {
+      for (std::size_t v = 0; v < n_vars<Dim>; ++v)
+        differ += again.first(v, std::ptrdiff_t(p)) != first.first(v, std::ptrdiff_t(p));
+      for (int d = 0; d < Dim; ++d) differ += again.second[std::size_t(d)][p] != first.second[std::size_t(d)][p];
+    }
+    CHECK(differ == 0);
+  };
+  run(std::integral_constant<int, 2>{});
+  run(std::integral_constant<int, 3>{});
 }
 
 TEST_CASE("no-slip ghost: the face mean is the wall's normal velocity, rho and p symmetric") {

@@ -35,29 +35,15 @@ std::array<bool, 3> viscous_directions(int b, const std::vector<bc_patch>& patch
 
 namespace detail {
 
-/// \brief A thread's two rolling rows of cell viscosities (viscous_residual): lo the
-/// row below the faces, hi the row above, for the faces i0 <= i < i1 of row id of the
-/// line set key = (d, the other index, i0, i1).
+/// \brief A thread's row of cell viscosities (viscous_residual): mu of the cells above
+/// the faces i0 <= i < i1 of row id of the line set key = (d, the other index, i0, i1),
+/// the cells below the next row's faces.
 template <class Real>
-struct mu_rows {
-  std::vector<Real> lo, hi;
+struct mu_row {
+  std::vector<Real> mu;
   std::array<int, 4> key{-1, -1, -1, -1};
   int id = -1;
 };
-
-/// \brief mu[i - i0] = c.mu(w) of the cells p_row + i, i0 <= i < i1 (batches along i).
-template <int Dim, class Real>
-void cell_mu_row(const viscous_coefficients& c, const cell_field<Real, n_vars<Dim>>& w, std::ptrdiff_t p_row,
-                 int i0, int i1, std::vector<Real>& mu) {
-  for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
-    using T = decltype(tag);
-    state<T, Dim> ws;
-    ws[0] = simd_load<T>(w.data(0) + p_row + i);
-    ws[Dim + 1] = simd_load<T>(w.data(std::size_t(Dim + 1)) + p_row + i);
-    for (int e = 1; e <= Dim; ++e) ws[std::size_t(e)] = T(0.0);  // unused by mu
-    simd_store(mu.data() + (i - i0), c.mu<Dim>(ws));
-  });
-}
 
 }  // namespace detail
 
@@ -79,30 +65,23 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
       // a row's faces add to distinct cells, and each cell takes its two terms in the
       // order of the line loop below (face d - 1/2 before d + 1/2)
       //
-      // Sutherland's law once per cell, not once per face side: the cells' mu of the
-      // row below (id - 1) and of this row in two rolling per-thread row buffers; a
-      // thread visits the rows of one (k, or j for faces along k; 2D: a chunk of i)
-      // from id = 0 upwards (for_each_face_row), so the row below is the previous row's
-      // upper one, and the first row of each call starts afresh. mu is elementwise
-      // (no sum of products to contract), so the bits are those of the per-face law.
+      // Sutherland's law once per cell, not once per face side: a per-thread row buffer
+      // holds the cells' mu of the row below (id - 1), written by the previous row's
+      // faces; a thread visits the rows of one k (j for faces along k; 2D: a chunk of i)
+      // from id = 0 upwards (for_each_face_row), and every call's first row evaluates
+      // both sides. mu is elementwise (no sum of products to contract), so the bits are
+      // those of the per-face law.
       using B_t = simd_t<Real>;
       for_each_face_row(B, d, int(lanes_v<B_t>), [&](int j, int k, int i0, int i1) {
         const std::ptrdiff_t p0 = B.idx(0, j, k);
         const int id = d == 1 ? j : k;
-        thread_local detail::mu_rows<Real> rows;
+        thread_local detail::mu_row<Real> row;
         const std::array<int, 4> key{d, d == 1 ? k : j, i0, i1};
-        if (id > 0 && rows.key == key && rows.id + 1 == id) {
-          std::swap(rows.lo, rows.hi);
-        } else {
-          rows.lo.resize(std::size_t(i1 - i0));
-          detail::cell_mu_row<Dim>(c, w, p0 - s, i0, i1, rows.lo);
-        }
-        rows.hi.resize(std::size_t(i1 - i0));
-        detail::cell_mu_row<Dim>(c, w, p0, i0, i1, rows.hi);
-        rows.key = key;
-        rows.id = id;
-        const Real* mu_lo = rows.lo.data();
-        const Real* mu_hi = rows.hi.data();
+        const bool below = id > 0 && row.key == key && row.id + 1 == id;
+        row.mu.resize(std::size_t(i1 - i0));
+        row.key = key;
+        row.id = id;
+        Real* mu_row = row.mu.data();
         for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
           using T = decltype(tag);
           const std::ptrdiff_t p = p0 + i;
@@ -110,9 +89,11 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
           vec<T, Dim> S;
           for (int e = 0; e < Dim; ++e) S[e] = simd_load<T>(B.face_component(d, e).data() + p);
           const T vol = T(0.5) * (simd_load<T>(B.volume().data() + p - s) + simd_load<T>(B.volume().data() + p));
-          const auto f = thin_layer_flux<Dim>(c, load_cells<T>(w, p - s), load_cells<T>(w, p),
-                                              simd_load<T>(mu_lo + (i - i0)), simd_load<T>(mu_hi + (i - i0)),
-                                              mut ? simd_load<T>(mut->data() + p - s) : zero,
+          const auto wl = load_cells<T>(w, p - s), wr = load_cells<T>(w, p);
+          const T mu_l = below ? simd_load<T>(mu_row + (i - i0)) : c.mu<Dim>(wl);
+          const T mu_r = c.mu<Dim>(wr);
+          simd_store(mu_row + (i - i0), mu_r);
+          const auto f = thin_layer_flux<Dim>(c, wl, wr, mu_l, mu_r, mut ? simd_load<T>(mut->data() + p - s) : zero,
                                               mut ? simd_load<T>(mut->data() + p) : zero, S, vol);
           if (id > 0)
             for (std::size_t v = 0; v < n_vars<Dim>; ++v)
@@ -125,11 +106,20 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
       });
       continue;
     }
-    // faces along i (neighbours share a cell): one at a time, by lines across d on the threads
+    // faces along i (neighbours share a cell): one at a time, by lines across d on the
+    // threads; a thread visits a line's faces from i = 0 upwards, so the left cell's mu is
+    // the previous face's right one (Sutherland's law once per cell; each line starts afresh)
     for_each_face_lines(B, d, [&](int i, int j, int k, std::ptrdiff_t p) {
       const int id = d == 0 ? i : d == 1 ? j : k;
       const Real zero(0.0);
-      const auto f = thin_layer_flux<Dim>(c, w.get(p - s), w.get(p), mut ? (*mut)[p - s] : zero,
+      thread_local std::ptrdiff_t last_p = -1;
+      thread_local Real last_mu{};
+      const auto wl = w.get(p - s), wr = w.get(p);
+      const Real mu_l = id > 0 && last_p == p - s ? last_mu : c.mu<Dim>(wl);
+      const Real mu_r = c.mu<Dim>(wr);
+      last_p = p;
+      last_mu = mu_r;
+      const auto f = thin_layer_flux<Dim>(c, wl, wr, mu_l, mu_r, mut ? (*mut)[p - s] : zero,
                                           mut ? (*mut)[p] : zero, B.face_vector(d, p),
                                           Real(0.5) * (B.volume(p - s) + B.volume(p)));
       if (id > 0)
