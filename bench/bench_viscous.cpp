@@ -11,9 +11,12 @@
 /// as in bench_lusgs.cpp (the console's "0.9s" means 0.9 us per cell). The naca_*
 /// cases: the Ladson O-grid, iterations and the Baldwin-Lomax evaluation with and
 /// without its wake lines.
+/// wall_baldwin_lomax and wall_viscous_residual: the two viscous kernels of the turbulent
+/// thin-layer iteration alone on the wall block.
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -88,6 +91,44 @@ void viscous_iteration_baldwin_lomax_full(benchmark::State& st) {
   run(st, viscous_model::turbulent, viscous_terms::full);
 }
 
+// The two viscous kernels of viscous_iteration_baldwin_lomax alone, on its wall block
+// after two iterations (halos filled by a residual evaluation): the Baldwin-Lomax eddy
+// viscosity (vorticity and the wall lines) and the thin-layer viscous residual.
+void wall_baldwin_lomax(benchmark::State& st) {
+  auto s = make_wall_solver(int(st.range(0)), viscous_model::turbulent, viscous_terms::thin_layer);
+  for (int it = 0; it < 2; ++it) s.iterate();
+  s.residual();
+  const auto& B = s.blocks()[0];
+  std::vector<bc_patch> walls;
+  for (const auto& p : s.patches())
+    if (p.type == bc_type::wall) walls.push_back(p);
+  const auto& c = s.viscous().coefficients();
+  const auto mu = [&](const state<double, 3>& w) { return c.mu<3>(w); };
+  std::vector<double> mut;
+  for (auto _ : st) {
+    baldwin_lomax<3>(B, walls, s.w(0), mu, mut);
+    benchmark::DoNotOptimize(mut.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, s.n_cells());
+}
+void wall_viscous_residual(benchmark::State& st) {
+  auto s = make_wall_solver(int(st.range(0)), viscous_model::turbulent, viscous_terms::thin_layer);
+  for (int it = 0; it < 2; ++it) s.iterate();
+  s.residual();
+  const auto& B = s.blocks()[0];
+  cell_field<double, n_vars<3>> r(B.n_padded(), 0.0);
+  std::array<std::vector<double>, 3> lam;
+  for (auto& l : lam) l.assign(B.n_padded(), 0.0);
+  for (auto _ : st) {
+    viscous_residual<3>(s.viscous().coefficients(), B, s.w(0), s.viscous().directions(0),
+                        s.viscous().eddy_viscosity(0), r, lam);
+    benchmark::DoNotOptimize(r.data(0));
+    benchmark::ClobberMemory();
+  }
+  set_counters(st, s.n_cells());
+}
+
 // The NACA 0012 O-grid of the Ladson validation (192 x 96, first cell 5e-6 chords, M
 // 0.15, Re 6e6, alpha 4.06 deg) after 300 iterations from the free stream (boundary
 // layers and a wake started): one iteration, Euler and Baldwin-Lomax (its O-grid cut
@@ -157,3 +198,5 @@ BENCHMARK(viscous_iteration_laminar_thin_layer)->Arg(48)->Unit(benchmark::kMilli
 BENCHMARK(viscous_iteration_laminar_full)->Arg(48)->Unit(benchmark::kMillisecond);
 BENCHMARK(viscous_iteration_baldwin_lomax)->Arg(48)->Unit(benchmark::kMillisecond);
 BENCHMARK(viscous_iteration_baldwin_lomax_full)->Arg(48)->Unit(benchmark::kMillisecond);
+BENCHMARK(wall_baldwin_lomax)->Arg(48)->Unit(benchmark::kMillisecond);
+BENCHMARK(wall_viscous_residual)->Arg(48)->Unit(benchmark::kMillisecond);
