@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -203,7 +204,7 @@ TEST_CASE(
 
 // ---- the wall lines in batches -------------------------------------------------------------
 
-TEST_CASE("Baldwin-Lomax wall lines: batches of neighbouring lines give the bits of one line at a time") {
+TEST_CASE("Baldwin-Lomax wall lines: batches of neighbouring lines equal one line at a time (bit for bit when optimised)") {
   // A curved 3D block, 7 cells along i (a batch of 4 lines and 3 single ones on the walls
   // normal to j and k), walls on jmin, kmax (batched) and imin (one line at a time), a
   // flow whose boundary-layer thickness changes with i and k (each lane's F_max at its
@@ -246,17 +247,34 @@ TEST_CASE("Baldwin-Lomax wall lines: batches of neighbouring lines give the bits
       detail::bl::wall_lines<double>(B, p.face.dir, out, c, fc, w, mu, om, k, dist, ref, lb);
     });
   }
-  int differ = 0, zero = 0, positive = 0;
+  // Same bits needs the same FMA contractions in the two instantiations (batch and
+  // double) of wall_lines, which GCC chooses per compiled copy: they agree in the
+  // optimised builds (ci, release), but the sanitizers' instrumentation changes them (the
+  // asan preset: 90 cells of batched lines, within 2.2e-15 relative), so
+  // there the lanes are held to rounding instead.
+#if defined(__SANITIZE_ADDRESS__)
+  const double tol = 1e-14;
+#else
+  const double tol = 0.0;
+#endif
+  int differ = 0, beyond = 0, zero = 0, positive = 0;
+  double worst = 0.0;
   for (int kk = 0; kk < n[2]; ++kk)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
         const std::size_t p = std::size_t(B.idx(i, j, kk));
-        differ += mut[p] != ref[p];
+        if (mut[p] != ref[p]) {
+          const double rel = std::fabs(mut[p] - ref[p]) / std::fabs(ref[p]);
+          ++differ;
+          beyond += !(rel <= tol);  // NaN too
+          worst = std::max(worst, rel);
+        }
         zero += mut[p] == 0.0;
         positive += mut[p] > 0.0;
       }
-  MESSAGE("cells with mu_t > 0: " << positive << ", = 0: " << zero << ", differing from one line at a time: " << differ);
-  CHECK(differ == 0);
+  MESSAGE("cells with mu_t > 0: " << positive << ", = 0: " << zero << ", differing from one line at a time: " << differ
+                                  << " (worst relative " << worst << ")");
+  CHECK(beyond == 0);
   CHECK(zero > 0);              // the still corner's lines
   CHECK(positive > 7 * 24 * 6);  // the rest
 }
