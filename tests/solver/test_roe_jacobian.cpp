@@ -182,22 +182,30 @@ TEST_CASE("the ILU(0) and Gauss-Seidel sweeps, iterated, solve the assembled mat
   }
 }
 
-TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt") {
-  // jacobian_lag 3: the second and third prepare_preconditioner calls only move V/dt;
-  // at an unchanged state that is the fresh matrix at the new CFL (to round-off), and
-  // after a change of the state it is still the old state's face derivatives
+/// \brief The box solver with the roe-ilu preconditioner lagged by 3 (the two tests below).
+euler_solver<3> lagged_roe_ilu_box() {
   steady_settings st;
   st.method = steady_method::newton_krylov;
   st.nk.preconditioner = newton_preconditioner::roe_ilu;
   st.nk.jacobian_lag = 3;
-  auto s = box_solver<double>(flux_type::modified_hllew, st);
+  return box_solver<double>(flux_type::modified_hllew, st);
+}
+
+/// \brief V/dt of the last set_pseudo_time at every unknown, as a vector.
+template <class Unknowns>
+Eigen::VectorXd pseudo_time_vector(const euler_solver<3>& s, const Unknowns& un) {
+  Eigen::VectorXd v(Eigen::Index(un.size()));
+  for (std::size_t r = 0; r < un.size(); ++r) v(Eigen::Index(r)) = s.pseudo_time_diagonal(un[r].b)[std::size_t(un[r].p)];
+  return v;
+}
+
+TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt") {
+  // jacobian_lag 3: the second and third prepare_preconditioner calls only move V/dt;
+  // at an unchanged state that is the fresh matrix at the new CFL (to round-off), and
+  // after a change of the state it is still the old state's face derivatives
+  auto s = lagged_roe_ilu_box();
   const auto un = unknowns(s);
-  const int n = int(un.size());
-  const auto vdt = [&]() {
-    Eigen::VectorXd v(n);
-    for (int r = 0; r < n; ++r) v(r) = s.pseudo_time_diagonal(un[std::size_t(r)].b)[std::size_t(un[std::size_t(r)].p)];
-    return v;
-  };
+  const auto vdt = [&]() { return pseudo_time_vector(s, un); };
   s.linearise();
   s.set_pseudo_time(5.0);
   s.prepare_preconditioner();
@@ -229,17 +237,10 @@ TEST_CASE("a lagged Jacobian keeps its face derivatives and takes the new V/dt")
 
 TEST_CASE("prepare_preconditioner's jacobian_update: faces assembles whatever the lag, pseudo_time_only keeps them") {
   // the sensitivity solve's use (run_steady.hpp): Q0 fixed, the faces once, then V/dt
-  steady_settings st;
-  st.method = steady_method::newton_krylov;
-  st.nk.preconditioner = newton_preconditioner::roe_ilu;
-  st.nk.jacobian_lag = 3;
-  auto s = box_solver<double>(flux_type::modified_hllew, st);
+  auto s = lagged_roe_ilu_box();
   const auto un = unknowns(s);
-  const int n = int(un.size());
   const auto faces = [&]() {
-    Eigen::VectorXd v(n);
-    for (int r = 0; r < n; ++r) v(r) = s.pseudo_time_diagonal(un[std::size_t(r)].b)[std::size_t(un[std::size_t(r)].p)];
-    return Eigen::MatrixXd(assembled(s, un) - Eigen::MatrixXd(v.asDiagonal()));
+    return Eigen::MatrixXd(assembled(s, un) - Eigen::MatrixXd(pseudo_time_vector(s, un).asDiagonal()));
   };
   using update = euler_solver<3>::jacobian_update;
   s.linearise();

@@ -96,18 +96,27 @@ struct bc_context {
   bool no_slip = false;
 };
 
-/// \brief Visit the face cells of a patch: f(interior cell (i,j,k), face index cell).
-template <int Dim, class Real, class F>
-void for_each_patch_cell(const block<Dim, Real>& B, const bc_patch& p, F&& f) {
-  const auto n = B.n_cells();
+/// \brief The cells of patch p along its face's tangential directions t[0], t[1]
+/// (tangential_dirs): lo[q] <= a <= hi[q]; an empty range (r[1] < r[0]) is the whole face,
+/// and in 2D the second direction is the one cell 0.
+template <int Dim>
+void patch_cell_range(const std::array<int, 3>& n, const bc_patch& p, int (&lo)[2], int (&hi)[2]) {
   const auto t = tangential_dirs(p.face.dir);
-  int lo[2], hi[2];
   for (int q = 0; q < 2; ++q) {
     const int nt = (q == 1 && Dim == 2) ? 1 : n[t[q]];
     const auto& r = p.cells[q];
     lo[q] = (r[1] < r[0] || (q == 1 && Dim == 2)) ? 0 : r[0];
     hi[q] = (r[1] < r[0] || (q == 1 && Dim == 2)) ? nt - 1 : r[1];
   }
+}
+
+/// \brief Visit the face cells of a patch: f(interior cell (i,j,k), face index cell).
+template <int Dim, class Real, class F>
+void for_each_patch_cell(const block<Dim, Real>& B, const bc_patch& p, F&& f) {
+  const auto n = B.n_cells();
+  const auto t = tangential_dirs(p.face.dir);
+  int lo[2], hi[2];
+  patch_cell_range<Dim>(n, p, lo, hi);
   for (int b = lo[1]; b <= hi[1]; ++b)
     for (int a = lo[0]; a <= hi[0]; ++a) {
       std::array<int, 3> c{0, 0, 0};

@@ -509,12 +509,7 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
     const int out = p.face.side == 0 ? -1 : 1;
     const auto t = tangential_dirs(d);
     int lo[2], hi[2];
-    for (int q = 0; q < 2; ++q) {
-      const int nt = (q == 1 && Dim == 2) ? 1 : n[t[q]];
-      const auto& r = p.cells[q];
-      lo[q] = (r[1] < r[0] || (q == 1 && Dim == 2)) ? 0 : r[0];
-      hi[q] = (r[1] < r[0] || (q == 1 && Dim == 2)) ? nt - 1 : r[1];
-    }
+    patch_cell_range<Dim>(n, p, lo, hi);
     for (int b = lo[1]; b <= hi[1]; ++b) {
       std::array<int, 3> c{0, 0, 0};
       c[d] = p.face.side == 0 ? 0 : n[d] - 1;
