@@ -79,7 +79,10 @@ TEST_CASE("complex-step batches agree with std::complex lane by lane for complex
     const double sr = std::max(std::abs(b.real()), 1e-300), si = std::max(std::abs(b.imag()), h * 1e-300);
     return std::abs(a.real() - b.real()) <= 1e-15 * sr && std::abs(a.imag() - b.imag()) <= 1e-15 * std::max(si, h);
   };
-  const BC q = x / y + x * y - y, a = squall::abs(x), mx = squall::max(x, y), mn = squall::min(x, y);
+  // each operation alone (a sum of them cancels in the imaginary parts on some lanes,
+  // 6.6x on lane 6 of 8, and the check would measure the cancellation)
+  const BC qd = x / y, qm = x * y, qa = x + y, qs = x - y;
+  const BC a = squall::abs(x), mx = squall::max(x, y), mn = squall::min(x, y);
   const BC sq = squall::sqrt(y), sg = squall::sign(x), se = squall::select(squall::less(x, y), x, y);
   const BC pw = squall::pow(squall::abs(y), 1.4), lg = squall::log(squall::abs(y));
   const auto at = [&](const BC& b, std::size_t l) {
@@ -90,7 +93,10 @@ TEST_CASE("complex-step batches agree with std::complex lane by lane for complex
   for (std::size_t l = 0; l < L; ++l) {
     CAPTURE(l);
     CHECK(out[l] == in[l]);
-    CHECK(close(at(q, l), in[l] / in2[l] + in[l] * in2[l] - in2[l]));
+    CHECK(close(at(qd, l), in[l] / in2[l]));
+    CHECK(close(at(qm, l), in[l] * in2[l]));
+    CHECK(close(at(qa, l), in[l] + in2[l]));
+    CHECK(close(at(qs, l), in[l] - in2[l]));
     CHECK(at(a, l) == squall::abs(in[l]));
     CHECK(at(mx, l) == squall::max(in[l], in2[l]));
     CHECK(at(mn, l) == squall::min(in[l], in2[l]));
