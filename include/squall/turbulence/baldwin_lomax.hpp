@@ -233,24 +233,19 @@ void claim(std::vector<double>& dist, std::vector<Real>& mut, std::size_t c, dou
 // those of the one-line kernel (T = Real): the same bits whichever way a line runs.
 // What differs per lane (the largest F, the parabola through it) is taken lane by lane.
 
-/// The lanes of x as plain values (double lanes for a batch; x itself for a scalar).
+/// The lanes of x as plain values (double lanes for a batch; x itself for a scalar),
+/// through simd_store / simd_load (core/simd_access.hpp) as every kernel's loads.
 template <class T>
 using lane_value_t = std::conditional_t<is_batch_v<T>, double, T>;
 template <class T>
 std::array<lane_value_t<T>, lanes_v<T>> lanes_of(const T& x) {
   std::array<lane_value_t<T>, lanes_v<T>> a;
-  if constexpr (is_batch_v<T>)
-    x.store_unaligned(a.data());
-  else
-    a[0] = x;
+  simd_store(a.data(), x);
   return a;
 }
 template <class T>
 T from_lanes(const std::array<lane_value_t<T>, lanes_v<T>>& a) {
-  if constexpr (is_batch_v<T>)
-    return T::load_unaligned(a.data());
-  else
-    return a[0];
+  return simd_load<T>(a.data());
 }
 
 inline bool mask_or(bool a, bool b) { return a || b; }
