@@ -16,15 +16,7 @@ namespace {
 void memory_triad_bandwidth(benchmark::State& state) {
   const std::size_t n = std::size_t(state.range(0));
   std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
-  const double s = 3.0;
-  for (auto _ : state) {
-    double* __restrict pa = a.data();
-    const double* __restrict pb = b.data();
-    const double* __restrict pc = c.data();
-    for (std::size_t i = 0; i < n; ++i) pa[i] = pb[i] + s * pc[i];
-    benchmark::DoNotOptimize(a.data());
-    benchmark::ClobberMemory();
-  }
+  for (auto _ : state) squall::bench::triad(a, b, c);
   // STREAM counts 3 arrays (2 reads, 1 write; the write-allocate read is not counted)
   state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(3 * n * sizeof(double)));
 }

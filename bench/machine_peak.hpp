@@ -49,18 +49,25 @@ inline double fma_peak_flops() {
   return peak;
 }
 
-/// \brief Bytes per second of one triad a[i] = b[i] + s c[i] over 3 arrays of n doubles
-/// (STREAM's count: 2 reads and 1 write, the write-allocate read not counted).
-inline double triad_bytes_per_second(std::vector<double>& a, const std::vector<double>& b,
-                                     const std::vector<double>& c) {
+/// \brief One STREAM triad a[i] = b[i] + 3 c[i] (the memory_triad_bandwidth benchmark's
+/// loop as well).
+inline void triad(std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c) {
   const std::size_t n = a.size();
   double* __restrict pa = a.data();
   const double* __restrict pb = b.data();
   const double* __restrict pc = c.data();
-  const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < n; ++i) pa[i] = pb[i] + 3.0 * pc[i];
   benchmark::DoNotOptimize(a.data());
   benchmark::ClobberMemory();
+}
+
+/// \brief Bytes per second of one triad over 3 arrays of n doubles (STREAM's count: 2
+/// reads and 1 write, the write-allocate read not counted).
+inline double triad_bytes_per_second(std::vector<double>& a, const std::vector<double>& b,
+                                     const std::vector<double>& c) {
+  const std::size_t n = a.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  triad(a, b, c);
   const auto t1 = std::chrono::steady_clock::now();
   return double(3 * n * sizeof(double)) / std::chrono::duration<double>(t1 - t0).count();
 }
