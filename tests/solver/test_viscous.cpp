@@ -245,6 +245,24 @@ void residual_face_by_face(const viscous_coefficients& c, const block<Dim>& B, c
 
 }  // namespace
 
+/// A smooth disturbance of every primitive variable and of mu_t over all of b's padded
+/// cells (halos included), shifted by phase.
+template <int Dim>
+std::pair<cell_field<double, n_vars<Dim>>, std::vector<double>> disturbed_field(const block<Dim>& b, double phase) {
+  cell_field<double, n_vars<Dim>> w(b.n_padded(), 1.0);
+  std::vector<double> mut(b.n_padded(), 0.0);
+  for (std::size_t p = 0; p < b.n_padded(); ++p) {
+    const double x = double(p) + phase;
+    state<double, Dim> s;
+    s[0] = 1.0 + 0.2 * std::sin(0.37 * x);
+    for (int d = 0; d < Dim; ++d) s[std::size_t(1 + d)] = 0.3 * std::cos(0.11 * x + d);
+    s[Dim + 1] = (1.0 + 0.3 * std::sin(0.23 * x)) / (1.4 * 0.25);
+    w.set(std::ptrdiff_t(p), s);
+    mut[p] = 0.01 * (1.0 + std::sin(0.07 * x));
+  }
+  return {w, mut};
+}
+
 TEST_CASE("viscous residual: Sutherland's law once per cell gives the face-by-face residual, nothing carries over between calls") {
   // viscous_residual keeps each cell's mu for its second face (a row buffer along j and
   // k, the previous face along i); on curved 2D and 3D blocks (7 cells along i: a batch
@@ -259,20 +277,7 @@ TEST_CASE("viscous residual: Sutherland's law once per cell gives the face-by-fa
     for (int d = 0; d < Dim; ++d) len[d] = 1.0;
     const auto B = test::mapped_block<Dim>(n, lo, len, 0.04);
     const auto other = test::mapped_block<Dim>({5, 9, Dim == 3 ? 4 : 1}, lo, len, 0.02);
-    auto field = [](const block<Dim>& b, double phase) {
-      cell_field<double, n_vars<Dim>> w(b.n_padded(), 1.0);
-      std::vector<double> mut(b.n_padded(), 0.0);
-      for (std::size_t p = 0; p < b.n_padded(); ++p) {
-        const double x = double(p) + phase;
-        state<double, Dim> s;
-        s[0] = 1.0 + 0.2 * std::sin(0.37 * x);
-        for (int d = 0; d < Dim; ++d) s[std::size_t(1 + d)] = 0.3 * std::cos(0.11 * x + d);
-        s[Dim + 1] = (1.0 + 0.3 * std::sin(0.23 * x)) / (1.4 * 0.25);
-        w.set(std::ptrdiff_t(p), s);
-        mut[p] = 0.01 * (1.0 + std::sin(0.07 * x));
-      }
-      return std::pair{w, mut};
-    };
+    const auto field = [](const block<Dim>& b, double phase) { return disturbed_field<Dim>(b, phase); };
     const std::array<bool, 3> on{true, true, Dim == 3};
     auto residual = [&](const block<Dim>& b, const cell_field<double, n_vars<Dim>>& w, const std::vector<double>& mut) {
       std::pair<cell_field<double, n_vars<Dim>>, std::array<std::vector<double>, Dim>> out{
@@ -553,4 +558,39 @@ TEST_CASE("viscous residual and wall shear: complex step equals finite differenc
   double diff = 0.0;
   for (std::size_t k = 0; k < r1.size(); ++k) diff = std::max(diff, std::fabs(r2[k] - r1[k]));
   CHECK(diff > 1e-6);
+}
+
+TEST_CASE("viscous residual: a wide 2D block's pieces on 2 and 3 threads give the serial bits") {
+  // 2D faces along j go on the threads by pieces of i (for_each_face_row): 131 faces per
+  // row are pieces [0, 64) and [64, 131), each ending in the serial row's overlapping
+  // batch; a third piece [128, 131) would run its 3 cells one by one and round them
+  // differently from the serial row's batch
+  const auto c = coefficients(500.0, 0.5);
+  const auto B = test::mapped_block<2>({131, 5, 1}, {0.0, 0.0}, {1.0, 0.3}, 0.04);
+  const auto [w, mut] = disturbed_field<2>(B, 0.0);
+  const int saved = max_threads();
+  const std::size_t saved_min = min_parallel_cells();
+  min_parallel_cells() = 0;
+  auto residual = [&](int threads) {
+    set_threads(threads);
+    cell_field<double, n_vars<2>> r(B.n_padded(), 0.0);
+    std::array<std::vector<double>, 2> lam;
+    for (auto& l : lam) l.assign(B.n_padded(), 0.0);
+    viscous_residual<2>(c, B, w, {false, true, false}, &mut, r, lam);
+    std::vector<double> out(r.raw().begin(), r.raw().end());
+    out.insert(out.end(), lam[1].begin(), lam[1].end());
+    return out;
+  };
+  const auto one = residual(1);
+  double big = 0.0;
+  for (const double x : one) big = std::max(big, std::fabs(x));
+  CHECK(big > 0.0);
+  for (const int threads : {2, 3}) {
+    CAPTURE(threads);
+    const auto many = residual(threads);
+    if (openmp_enabled) REQUIRE(max_threads() == threads);
+    CHECK(many == one);
+  }
+  set_threads(saved);
+  min_parallel_cells() = saved_min;
 }

@@ -2,8 +2,9 @@
 /// \file
 /// \brief Loads and stores of the scalar a kernel runs on from the storage scalar's
 /// arrays, and the loop over a row of contiguous cells in batches: kernels are written
-/// once over T and run on xsimd batches, lane by lane for a row's tail.
+/// once over T and run on xsimd batches, a row's tail as one more, overlapping batch.
 
+#include <algorithm>
 #include <complex>
 #include <cstddef>
 #include <type_traits>
@@ -124,18 +125,61 @@ inline void simd_store(Real* p, const T& x) {
     *p = x;
 }
 
-/// \brief f(T{}, i) for i = i0, i0 + L, ... in full batches of L = lanes of simd_t<Real>,
-/// then f(Real{}, i) one by one for the rest. With i0 a multiple of L the grouping of a
-/// row into batches depends only on i, so any split of a row at multiples of L (threads)
-/// gives the same bits.
+/// \brief The lanes keep, keep + 1, ... of batch type T (true there, false below).
+template <class T>
+inline auto lanes_from(int keep) {
+  if constexpr (detail::is_complex_batch<T>::value) {
+    return lanes_from<xsimd::batch<double, typename T::arch_type>>(keep);
+  } else {
+    constexpr std::size_t L = T::size;
+    alignas(64) static constexpr double lane[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+    static_assert(L <= 8);
+    return T::load_aligned(lane) >= T(double(keep));
+  }
+}
+
+/// \brief simd_store of x's lanes keep, keep + 1, ... only: p[0] .. p[keep - 1] keep
+/// their values (the last batch of for_each_batch, where a kernel adds to
+/// what is stored: a plain store would add the overlapped cells' terms twice).
+template <class T, class Real>
+inline void simd_store_from(Real* p, const T& x, int keep) {
+  if constexpr (is_batch_v<T>) {
+    if (keep != 0) {
+      simd_store(p, select(lanes_from<T>(keep), x, simd_load<T>(p)));
+      return;
+    }
+  }
+  simd_store(p, x);
+}
+
+/// \brief The cells i0 <= i < i1 of a row in batches of L = lanes of simd_t<Real>:
+/// f(T{}, i, keep) for the full batches from i0 (keep = 0), then, where L does not
+/// divide the row, for the batch ending at i1, with keep = the lanes the batch before
+/// already did. So a row's tail costs one batch more, not up to L - 1 cells one by one
+/// (a 19-cell row on 4 lanes: 5 batches, not 4 and 3 single cells, which cost about as
+/// much as a batch each). Rows shorter than L go cell by cell (f(Real{}, i, 0)).
+///
+/// f must give the overlapped lanes the values they already have: a store of values
+/// computed from what f does not write does (the same lane computes the same bits); a
+/// read-modify-write stores through simd_store_from. The batches depend on i0 and i1,
+/// so a row split among threads (for_each_face_row's 2D chunks) gives the serial bits
+/// only where the pieces start at multiples of L from i0 and the last piece is at
+/// least L long.
 template <class Real, class F>
 inline void for_each_batch(int i0, int i1, F&& f) {
   using T = simd_t<Real>;
   constexpr int L = int(lanes_v<T>);
-  int i = i0;
-  for (; i + L <= i1; i += L) f(T{}, i);
+  if (L == 1 || i1 - i0 >= L) {
+    // one call site for T (two made GCC keep LU-SGS's batched pass out of line: 6 %
+    // more instructions on a 32^3 block, callgrind)
+    for (int i = i0; i < i1; i += L) {
+      const int at = std::min(i, i1 - L);
+      f(T{}, at, i - at);
+    }
+    return;
+  }
   if constexpr (L > 1)
-    for (; i < i1; ++i) f(Real{}, i);
+    for (int i = i0; i < i1; ++i) f(Real{}, i, 0);
 }
 
 }  // namespace squall

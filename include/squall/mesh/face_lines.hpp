@@ -46,8 +46,9 @@ void for_each_face_lines(const block<Dim, Real>& B, int d, F&& f) {
 /// batches): f(j, k, i0, i1) for the faces i0 <= i < i1 of row (j, k), in the order and
 /// on the threads of for_each_face_lines, so a cell takes its terms in the serial order.
 /// Where the threads run over i (2D, faces along j) a row is split at multiples of
-/// align, so the batches within a row stay those of the serial loop. (Used by the
-/// thin-layer viscous residual for d != 0, viscous.hpp.)
+/// align (at least 64), a short last piece joined to the one before, so the batches
+/// within a row stay those of the serial loop (for_each_batch's overlapping tail batch
+/// included). (Used by the thin-layer viscous residual for d != 0, viscous.hpp.)
 template <int Dim, class Real, class F>
 void for_each_face_row(const block<Dim, Real>& B, int d, int align, F&& f) {
   const int end[3] = {B.n(0) + (d == 0), B.n(1) + (d == 1), Dim == 3 ? B.n(2) + (d == 2) : 1};
@@ -59,8 +60,9 @@ void for_each_face_row(const block<Dim, Real>& B, int d, int align, F&& f) {
   }
   if (e == 0) {  // 2D faces along j: rows depend on each other, chunks of i do not
     const int chunk = ((std::max(64, align) + align - 1) / align) * align;
-    parallel_for(std::size_t((end[0] + chunk - 1) / chunk), [&](std::size_t m) {
-      const int i0 = int(m) * chunk, i1 = std::min(end[0], i0 + chunk);
+    const int pieces = std::max(1, end[0] / chunk);  // the last one takes the rest
+    parallel_for(std::size_t(pieces), [&](std::size_t m) {
+      const int i0 = int(m) * chunk, i1 = int(m) + 1 == pieces ? end[0] : i0 + chunk;
       for (int j = 0; j < end[1]; ++j) f(j, 0, i0, i1);
     });
     return;

@@ -172,7 +172,10 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     //   forward:  a = (rhs + sum_{j,k} 1/2 (dF + lambda dq_nb)) / D,
     //   backward: a = dq_i - (sum_{j,k} 1/2 (dF - lambda dq_nb)) / D,
     // 1/D taken here in batches (the recursion's chain keeps the flux's one division).
-    for_each_batch<Real>(0, ni, [&](auto tag, int i) {
+    // (the row's tail as one more batch overlapping the last: every store here is of
+    // values computed from what the pass does not write, so the overlapped cells get
+    // their bits again)
+    for_each_batch<Real>(0, ni, [&](auto tag, int i, int) {
       using T = decltype(tag);
       const std::type_identity<T> t;
       const std::ptrdiff_t p = p0 + i;

@@ -135,7 +135,9 @@ state<T, Dim> van_albada_cell_factors(const cell_field<Real, n_vars<Dim>>& w, st
 /// the faces' normal volume rates of a moving grid (and of a field-velocity gust).
 /// The halos of w must be filled (interfaces and boundary conditions) before.
 ///
-/// The faces go by rows along i in batches (core/simd_access.hpp): the fluxes of a row of
+/// The faces go by rows along i in batches (core/simd_access.hpp's for_each_batch, a
+/// row's tail as one more batch overlapping the last: the SST grids' blocks are 19-20
+/// cells along i): the fluxes of a row of
 /// faces along i go to a row buffer, then each cell takes -F(i - 1/2) + F(i + 1/2); rows
 /// along j and k add to the cells on both sides directly. Every cell takes its terms in
 /// the order of the plain face loop (face d - 1/2 before d + 1/2, direction by direction).
@@ -207,18 +209,18 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
             return fac_row.data() + v * std::size_t(n0 + 2) + std::size_t(i + 1);
           };
           if (va && d == 0)
-            for_each_batch<Real>(-1, n0 + 1, [&](auto tag, int i) {
+            for_each_batch<Real>(-1, n0 + 1, [&](auto tag, int i, int) {
               using T = decltype(tag);
               const auto fc = van_albada_cell_factors<T, Dim>(w, p0 + i, s, disc);
               for (std::size_t v = 0; v < N; ++v) simd_store(rowf(v, i), fc[v]);
             });
           if (va && d != 0 && (d == 1 ? j == j0 : k == k0))  // a slab's first row: its lower cells'
-            for_each_batch<Real>(0, n0, [&](auto tag, int i) {
+            for_each_batch<Real>(0, n0, [&](auto tag, int i, int) {
               using T = decltype(tag);
               const auto fc = van_albada_cell_factors<T, Dim>(w, p0 + i - s, s, disc);
               for (std::size_t v = 0; v < N; ++v) simd_store(lower(v, i), fc[v]);
             });
-          for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
+          for_each_batch<Real>(i0, i1, [&](auto tag, int i, int keep) {
             using T = decltype(tag);
             const std::ptrdiff_t p = p0 + i;
             state<T, Dim> f;
@@ -248,14 +250,14 @@ void inviscid_residual(const ideal_gas& gas, const block<Dim, Real>& B,
             }
             if (id > own_lo)
               for (std::size_t v = 0; v < N; ++v)
-                simd_store(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) + f[v]);
+                simd_store_from(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) + f[v], keep);
             if (id < own_hi)
               for (std::size_t v = 0; v < N; ++v)
-                simd_store(r.data(v) + p, simd_load<T>(r.data(v) + p) - f[v]);
+                simd_store_from(r.data(v) + p, simd_load<T>(r.data(v) + p) - f[v], keep);
           });
           if (d != 0) continue;
           // cells i0 .. i1 - 2 (faces i0 .. i1 - 1 of the row: i1 = n + 1): their first terms
-          for_each_batch<Real>(i0, i1 - 1, [&](auto tag, int i) {
+          for_each_batch<Real>(i0, i1 - 1, [&](auto tag, int i, int) {
             using T = decltype(tag);
             const std::ptrdiff_t p = p0 + i;
             for (std::size_t v = 0; v < N; ++v)

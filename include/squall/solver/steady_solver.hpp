@@ -231,26 +231,12 @@ class euler_solver {
         for (int i = 0; i < B.n(0); ++i) f(B.idx(i, j, k), i, j, k);
   }
 
-  /// \brief Visit the interior cells of block b by rows along i in batches
-  /// (core/simd_access.hpp): f(tag, padded index) with decltype(tag) the scalar of
-  /// lanes_v of them, i in the row in full batches, the row's tail one by one.
-  template <class F>
-  void each_cell_batch(std::size_t b, F&& f) const {
-    const auto& B = m_blocks[b];
-    const int nk = Dim == 3 ? B.n(2) : 1;
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < B.n(1); ++j) {
-        const std::ptrdiff_t p0 = B.idx(0, j, k);
-        for_each_batch<Real>(0, B.n(0), [&](auto tag, int i) { f(tag, p0 + i); });
-      }
-  }
-
   // ---- operators ------------------------------------------------------------------
   /// \brief Primitive variables of the interior, then halos: interfaces, then patches.
   void update_primitive() {
     m_ctx.gas = &m_gas;  // the solver may have been copied or moved since construction
     for_blocks([&](std::size_t b) {
-      each_cell_batch_threads(b, [&]<class T>(T, std::ptrdiff_t p) {
+      each_cell_batch_threads(b, [&]<class T>(T, std::ptrdiff_t p, int) {
         store_cells(m_w[b], p, m_gas.to_primitive<Dim>(load_cells<T>(m_q[b], p)));
       });
     });
@@ -1131,12 +1117,16 @@ class euler_solver {
       for (int j = Dim == 3 ? 0 : lo; j < (Dim == 3 ? B.n(1) : hi); ++j) f(B.idx(0, j, k));
   }
 
-  /// each_cell_batch (the same batches) with the slabs on the threads (each_row_threads).
+  /// \brief Visit the interior cells of block b by rows along i in batches
+  /// (core/simd_access.hpp), the slabs on the threads (each_row_threads): f(tag,
+  /// padded index, keep) with decltype(tag) the scalar of lanes_v of them, a row's tail
+  /// as one more batch overlapping the last (for_each_batch: the lanes below keep are
+  /// done; a read-modify-write stores through simd_store_from).
   template <class F>
   void each_cell_batch_threads(std::size_t b, F&& f) const {
     each_row_threads(b, [&](int lo, int hi) {
       for_rows(b, lo, hi, [&](std::ptrdiff_t p0) {
-        for_each_batch<Real>(0, m_blocks[b].n(0), [&](auto tag, int i) { f(tag, p0 + i); });
+        for_each_batch<Real>(0, m_blocks[b].n(0), [&](auto tag, int i, int keep) { f(tag, p0 + i, keep); });
       });
     });
   }
@@ -1151,9 +1141,9 @@ class euler_solver {
     });
     for_blocks([&](std::size_t b) {
       const auto& d = dq(b);
-      each_cell_batch_threads(b, [&]<class T>(T, std::ptrdiff_t p) {
+      each_cell_batch_threads(b, [&]<class T>(T, std::ptrdiff_t p, int keep) {
         for (std::size_t v = 0; v < N; ++v)
-          simd_store(m_q[b].data(v) + p, simd_load<T>(m_q[b].data(v) + p) + simd_load<T>(d.data(v) + p));
+          simd_store_from(m_q[b].data(v) + p, simd_load<T>(m_q[b].data(v) + p) + simd_load<T>(d.data(v) + p), keep);
       });
     });
   }

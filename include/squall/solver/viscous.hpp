@@ -61,7 +61,8 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
     const int nd = B.n(d);
     if (d != 0) {
       // faces along j or k: rows along i in xsimd batches (one kernel over T, as the
-      // inviscid residual: batch for double, lane by lane for the tail and complex);
+      // inviscid residual; a row's tail one more batch overlapping the last, whose
+      // read-modify-writes keep the overlapped lanes: simd_store_from);
       // a row's faces add to distinct cells, and each cell takes its two terms in the
       // order of the line loop below (face d - 1/2 before d + 1/2)
       //
@@ -82,7 +83,7 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
         row.key = key;
         row.id = id;
         Real* mu_row = row.mu.data();
-        for_each_batch<Real>(i0, i1, [&](auto tag, int i) {
+        for_each_batch<Real>(i0, i1, [&](auto tag, int i, int keep) {
           using T = decltype(tag);
           const std::ptrdiff_t p = p0 + i;
           const T zero(0.0);
@@ -97,11 +98,11 @@ void viscous_residual(const viscous_coefficients& c, const block<Dim, Real>& B,
                                               mut ? simd_load<T>(mut->data() + p) : zero, S, vol);
           if (id > 0)
             for (std::size_t v = 0; v < n_vars<Dim>; ++v)
-              simd_store(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) - f.flux[v]);
+              simd_store_from(r.data(v) + p - s, simd_load<T>(r.data(v) + p - s) - f.flux[v], keep);
           if (id < nd)
             for (std::size_t v = 0; v < n_vars<Dim>; ++v)
-              simd_store(r.data(v) + p, simd_load<T>(r.data(v) + p) + f.flux[v]);
-          simd_store(lam[d].data() + p, simd_load<T>(lam[d].data() + p) + T(2.0) * f.nu);
+              simd_store_from(r.data(v) + p, simd_load<T>(r.data(v) + p) + f.flux[v], keep);
+          simd_store_from(lam[d].data() + p, simd_load<T>(lam[d].data() + p) + T(2.0) * f.nu, keep);
         });
       });
       continue;

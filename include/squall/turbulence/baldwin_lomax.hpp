@@ -433,8 +433,8 @@ void wall_lines(const block<Dim, Real>& B, int d, int out, const std::array<int,
 
 /// \brief Vorticity magnitude at the interior cell centres of B (padded storage) from
 /// Green-Gauss gradients with face means of the velocity; w's halos must be filled.
-/// Rows along i in xsimd batches (one kernel over T: batch for double, lane by lane for
-/// the tail and complex).
+/// Rows along i in xsimd batches (one kernel over T: batches of double or complex steps,
+/// a row's tail one more batch overlapping the last).
 template <int Dim, class Real>
 void vorticity_magnitude(const block<Dim, Real>& B, const cell_field<Real, n_vars<Dim>>& w,
                          std::vector<Real>& om) {
@@ -443,7 +443,7 @@ void vorticity_magnitude(const block<Dim, Real>& B, const cell_field<Real, n_var
   for (int k = 0; k < nk; ++k)
     for (int j = 0; j < B.n(1); ++j) {
       const std::ptrdiff_t p0 = B.idx(0, j, k);
-      for_each_batch<Real>(0, B.n(0), [&](auto tag, int i) {
+      for_each_batch<Real>(0, B.n(0), [&](auto tag, int i, int) {
         using T = decltype(tag);
         const std::ptrdiff_t p = p0 + i;
         // g[a][b] = d u_a / d x_b
