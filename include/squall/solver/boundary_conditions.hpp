@@ -39,9 +39,11 @@ state<T, Dim> farfield_state(const ideal_gas& gas, const state<T, Dim>& wi,
   state<T, Dim> wr;
   for (std::size_t v = 0; v < n_vars<Dim>; ++v) wr[v] = select(inflow, winf[v], wi[v]);
   const T vnr = select(inflow, vninf, vni);
-  const T s = wr[Dim + 1] / pow(wr[0], g);
+  // the reference side's entropy p / rho^g at the boundary's sound speed:
+  // rho_b = (cb^2 / (g s))^(1/(g-1)) = rho_r (cb^2 / c_r^2)^(1/(g-1)), c_r^2 = g p_r / rho_r
+  // (one pow, of a ratio near 1, not two of rho)
   state<T, Dim> wb;
-  wb[0] = pow(cb * cb / (T(g) * s), 1.0 / (g - 1.0));
+  wb[0] = wr[0] * pow(cb * cb * wr[0] / (T(g) * wr[Dim + 1]), 1.0 / (g - 1.0));
   for (int d = 0; d < Dim; ++d) wb[1 + d] = wr[1 + d] + (vnb - vnr) * n[d];
   wb[Dim + 1] = wb[0] * cb * cb / T(g);
   // supersonic normal flow: all from upstream
