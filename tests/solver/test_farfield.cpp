@@ -15,7 +15,7 @@ using namespace squall;
 namespace {
 
 const ideal_gas gas;
-const double g = 1.4;
+const double g = gas.gamma;
 
 double normal_velocity(const state<double, 3>& w, const vec<double, 3>& n) {
   return w[1] * n[0] + w[2] * n[1] + w[3] * n[2];

@@ -243,8 +243,6 @@ void residual_face_by_face(const viscous_coefficients& c, const block<Dim>& B, c
   }
 }
 
-}  // namespace
-
 /// A smooth disturbance of every primitive variable and of mu_t over all of b's padded
 /// cells (halos included), shifted by phase.
 template <int Dim>
@@ -263,6 +261,8 @@ std::pair<cell_field<double, n_vars<Dim>>, std::vector<double>> disturbed_field(
   return {w, mut};
 }
 
+}  // namespace
+
 TEST_CASE("viscous residual: Sutherland's law once per cell gives the face-by-face residual, nothing carries over between calls") {
   // viscous_residual keeps each cell's mu for its second face (a row buffer along j and
   // k, the previous face along i); on curved 2D and 3D blocks (7 cells along i: a batch
@@ -277,7 +277,6 @@ TEST_CASE("viscous residual: Sutherland's law once per cell gives the face-by-fa
     for (int d = 0; d < Dim; ++d) len[d] = 1.0;
     const auto B = test::mapped_block<Dim>(n, lo, len, 0.04);
     const auto other = test::mapped_block<Dim>({5, 9, Dim == 3 ? 4 : 1}, lo, len, 0.02);
-    const auto field = [](const block<Dim>& b, double phase) { return disturbed_field<Dim>(b, phase); };
     const std::array<bool, 3> on{true, true, Dim == 3};
     auto residual = [&](const block<Dim>& b, const cell_field<double, n_vars<Dim>>& w, const std::vector<double>& mut) {
       std::pair<cell_field<double, n_vars<Dim>>, std::array<std::vector<double>, Dim>> out{
@@ -286,8 +285,8 @@ TEST_CASE("viscous residual: Sutherland's law once per cell gives the face-by-fa
       viscous_residual<Dim>(c, b, w, on, &mut, out.first, out.second);
       return out;
     };
-    const auto [w, mut] = field(B, 0.0);
-    const auto [w2, mut2] = field(other, 3.0);
+    const auto [w, mut] = disturbed_field<Dim>(B, 0.0);
+    const auto [w2, mut2] = disturbed_field<Dim>(other, 3.0);
     const auto first = residual(B, w, mut);
     cell_field<double, n_vars<Dim>> ref(B.n_padded(), 0.0);
     std::array<std::vector<double>, Dim> lam_ref;
