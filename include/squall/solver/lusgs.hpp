@@ -66,7 +66,9 @@ template <int Dim, class T>
 
 namespace detail {
 /// \brief Cache lines to prefetch: `lines` consecutive lines from each of the streams'
-/// starts; issue(m) prefetches the m-th of count (stream m / lines).
+/// starts; issue(m) prefetches the m-th of count (stream m / lines). (A cursor over
+/// streams and offsets, and a list of the addresses, were tried: both cost more
+/// instructions than the two divisions by `lines`: bench/README.md, session 12.)
 struct prefetch_list {
   static constexpr std::size_t max_streams = 64;
   std::array<const char*, max_streams> at{};
@@ -157,26 +159,31 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // (one compiled copy for the serial and the pipelined sweeps: the same bits on any
   // thread count, whatever the compiler would inline; a call per line costs nothing)
   const auto line = [&](int j, int k, bool forward, int j0, int j1) SQUALL_ONE_COPY {
-    // per cell of the line: a, F(q_nb).S of the i-neighbour, h = phi/(2D), h lambda_i
+    // per cell of the line: c (below), h = phi/(2D), h lambda_i
     thread_local std::vector<Real> buf;
-    buf.resize((2 * N + 2) * std::size_t(ni));
-    Real* a_b = buf.data();
-    Real* f0_b = buf.data() + N * std::size_t(ni);
-    Real* h_b = buf.data() + 2 * N * std::size_t(ni);
+    buf.resize((N + 2) * std::size_t(ni));
+    Real* c_b = buf.data();
+    Real* h_b = buf.data() + N * std::size_t(ni);
     Real* hl_b = h_b + ni;
     const std::ptrdiff_t p0 = B.idx(0, j, k);
     const int id[3] = {0, j, k};
     const std::ptrdiff_t sg = forward ? -1 : 1;
+    // the line's first cell has no i-neighbour: dq = a there
+    const int i_first = forward ? 0 : ni - 1;
+    state<Real, Dim> a_first;
     // The batched pass: everything but the i-neighbour's dq, so the recursion below is
-    // dq_i = a + h (+-(F(q_nb + dq_nb).S - F(q_nb).S)) + h lambda_i dq_nb with
+    // dq_i = c + h lambda_i dq_nb +- h F(q_nb + dq_nb).S, c = a -+ h F(q_nb).S, with
     //   forward:  a = (rhs + sum_{j,k} 1/2 (dF + lambda dq_nb)) / D,
     //   backward: a = dq_i - (sum_{j,k} 1/2 (dF - lambda dq_nb)) / D,
-    // 1/D taken here in batches (the recursion's chain keeps the flux's one division).
+    // 1/D and c taken here in batches (the recursion's chain keeps the flux's one
+    // division; c lane by lane in the recursion was 4 % of the 30-block grid's
+    // instructions: bench/README.md, session 12).
     // (the row's tail as one more batch overlapping the last: every store here is of
     // values computed from what the pass does not write, so the overlapped cells get
     // their bits again)
     for_each_batch<Real>(0, ni, [&](auto tag, int i, int) {
       using T = decltype(tag);
+      constexpr int L = int(lanes_v<T>);
       const std::type_identity<T> t;
       const std::ptrdiff_t p = p0 + i;
       state<T, Dim> acc;
@@ -201,15 +208,23 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       if constexpr (diag_fn) dp = diag(t, p);
       else dp = simd_load<T>(diag.data() + p);
       const T inv = T(1.0) / dp;
+      state<T, Dim> a;
       if (forward)
-        for (std::size_t v = 0; v < N; ++v) simd_store(a_b + v * ni + i, acc[v] * inv);
+        for (std::size_t v = 0; v < N; ++v) a[v] = acc[v] * inv;
       else
-        for (std::size_t v = 0; v < N; ++v) simd_store(a_b + v * ni + i, simd_load<T>(dq.data(v) + p) - acc[v] * inv);
+        for (std::size_t v = 0; v < N; ++v) a[v] = simd_load<T>(dq.data(v) + p) - acc[v] * inv;
+      if (i <= i_first && i_first < i + L) {  // the line's first cell's a, from its lane
+        Real lane[N][L];
+        for (std::size_t v = 0; v < N; ++v) {
+          simd_store(lane[v], a[v]);
+          a_first[v] = lane[v][i_first - i];
+        }
+      }
       // F(q_nb).S of the i-neighbour (a halo value at the line's first cell: unused)
       const std::ptrdiff_t nb = p + sg, pf = forward ? p : nb;
       const auto f0 = conservative_flux<Dim>(gas, load_cells<T>(q, nb), face(t, 0, pf), rate(t, 0, pf));
-      for (std::size_t v = 0; v < N; ++v) simd_store(f0_b + v * ni + i, f0[v]);
       const T h = T(half) * inv;
+      for (std::size_t v = 0; v < N; ++v) simd_store(c_b + v * ni + i, forward ? a[v] - h * f0[v] : a[v] + h * f0[v]);
       simd_store(h_b + i, h);
       simd_store(hl_b + i, h * simd_load<T>(lam[0].data() + pf));
     });
@@ -217,14 +232,13 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     // (one division) -> dq_i bounds it (one fused multiply-add after the flux), and it
     // touches only what the batched pass just brought in, so meanwhile the next line's
     // operands are prefetched (without it the batched pass waits on their loads:
-    // bench/README.md, session 8). dq_{i-1} is carried in registers.
+    // bench/README.md, session 8), spread evenly over the cells. dq_{i-1} is carried in
+    // registers.
     const auto pf = prefetch_next(j, k, forward, j0, j1);
-    const std::type_identity<Real> t;
     std::size_t pi = 0;  // the prefetches issued so far
-    // the line's first cell has no i-neighbour: dq = a
-    const int i_first = forward ? 0 : ni - 1;
-    state<Real, Dim> dqn;
-    for (std::size_t v = 0; v < N; ++v) dq(v, p0 + i_first) = dqn[v] = a_b[v * ni + i_first];
+    const std::type_identity<Real> t;
+    state<Real, Dim> dqn = a_first;
+    for (std::size_t v = 0; v < N; ++v) dq(v, p0 + i_first) = dqn[v];
     for (int n = 1; n < ni; ++n) {
       for (const std::size_t e = pf.count * std::size_t(n) / std::size_t(ni - 1); pi < e; ++pi) pf.issue(pi);
       const int i = forward ? n : ni - 1 - n;
@@ -232,9 +246,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
       const Real h = h_b[i], hl = hl_b[i];
       for (std::size_t v = 0; v < N; ++v) {
-        // off the chain: a -+ h F(q_nb).S + h lambda dq_nb
-        const Real c = forward ? a_b[v * ni + i] - h * f0_b[v * ni + i] : a_b[v * ni + i] + h * f0_b[v * ni + i];
-        const Real b = c + hl * dqn[v];
+        const Real b = c_b[v * ni + i] + hl * dqn[v];
         dqn[v] = forward ? b + h * fn[v] : b - h * fn[v];
         dq(v, p) = dqn[v];
       }
