@@ -703,6 +703,12 @@ int unsteady_run(const case_config& cfg, generated_grid<Dim> grid, const run_opt
   }
   log << name_of(coupling_method_names, method) << ": CL " << main.c.back().CL << " at t = " << main.t.back()
       << " (cruise " << c0.CL << ", peak " << main.peak_cl() << "), peak dn " << main.peak_dn() << ", " << wall << " s\n";
+  // the paper's Fig. 3: normal and axial force and pitching moment of a flow run
+  // (history.csv: the direct run's for `all`); the model methods solve no flow
+  if (flow_main) {
+    const std::vector<plot_panel> forces = {{{"CN"}, "C_N"}, {{"CA"}, "C_A"}, {{"CM"}, "C_M"}};
+    plot_history(opt.out_dir / "history.csv", opt.out_dir / "forces.png", forces, log);
+  }
   std::vector<plot_panel> panels;
   if (method == coupling_method::all) {
     panels = {{{"z_direct", "z_unsteady_model", "z_quasi_steady", "z_quasi_steady_shifted"}, "z / c"},
