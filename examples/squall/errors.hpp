@@ -4,6 +4,7 @@
 /// 2 bad input, 3 diverged; 4 a part not implemented yet; 1 anything unexpected). Bad
 /// input of any kind is a squall::input_error (io/input_error.hpp), also from the library.
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -64,5 +65,15 @@ class output_error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// \brief How the console and run.log introduce an error's message, by its kind (the
+/// exit status's): "squall: error: " (bad input), "squall: diverged: ", ...
+inline const char* message_prefix(const std::exception& e) {
+  if (dynamic_cast<const usage_error*>(&e)) return "squall: ";
+  if (dynamic_cast<const input_error*>(&e)) return "squall: error: ";
+  if (dynamic_cast<const diverged_error*>(&e)) return "squall: diverged: ";
+  if (dynamic_cast<const not_implemented_error*>(&e)) return "squall: not implemented yet: ";
+  return "squall: internal error: ";
+}
 
 }  // namespace squall::program

@@ -13,6 +13,8 @@
 #include <streambuf>
 #include <string>
 
+#include "errors.hpp"
+
 namespace squall::program {
 
 /// \brief Writes every character to both buffers.
@@ -57,10 +59,10 @@ class run_log {
         m_buf(out.rdbuf(), m_file.is_open() ? m_file.rdbuf() : nullptr),
         m_stream(&m_buf) {}
   std::ostream& stream() { return m_stream; }
-  /// \brief The run's error, as the last line of the log (the console gets it from the
-  /// caller's handler).
+  /// \brief The run's error, as the last line of the log, introduced as on the console
+  /// (which gets it from the caller's handler).
   void error(const std::exception& e) {
-    if (m_file.is_open()) m_file << "squall: error: " << e.what() << "\n" << std::flush;
+    if (m_file.is_open()) m_file << message_prefix(e) << e.what() << "\n" << std::flush;
   }
 
  private:

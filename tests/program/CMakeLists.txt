@@ -7,7 +7,7 @@ find_package(tomlplusplus REQUIRED)
 
 foreach(t test_case_config test_case_checks test_json_writer test_csv_writer test_atomic_file test_plot test_cli test_restart
           test_wall_output test_case_gust test_gust_direction test_cla_mach test_cla_unsteady test_grid_split
-          test_modal_run test_snapshots_sweep test_plate_run)
+          test_modal_run test_snapshots_sweep test_plate_run test_diverged)
   squall_test(${t} ${t}.cpp LABELS unit program)
   target_link_libraries(${t} PRIVATE squall_commands tomlplusplus::tomlplusplus)
 endforeach()
