@@ -157,21 +157,11 @@ inline int run_cli(std::span<const std::string> args, std::ostream& out, std::os
   }
   try {
     return detail::dispatch(parse_command_line(args), out, err);
-  } catch (const usage_error& e) {
-    err << message_prefix(e) << e.what() << "\nrun `squall --help` for the command line\n";
-    return exit_bad_input;
-  } catch (const squall::input_error& e) {
-    err << message_prefix(e) << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const diverged_error& e) {
-    err << message_prefix(e) << e.what() << "\n";
-    return exit_diverged;
-  } catch (const not_implemented_error& e) {
-    err << message_prefix(e) << e.what() << "\n";
-    return exit_not_implemented;
   } catch (const std::exception& e) {
-    err << message_prefix(e) << e.what() << "\n";
-    return exit_internal;
+    const auto r = report_of(e);
+    err << r.prefix << e.what() << "\n";
+    if (dynamic_cast<const usage_error*>(&e)) err << "run `squall --help` for the command line\n";
+    return r.status;
   }
 }
 

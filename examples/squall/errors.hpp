@@ -66,14 +66,18 @@ class output_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// \brief How the console and run.log introduce an error's message, by its kind (the
-/// exit status's): "squall: error: " (bad input), "squall: diverged: ", ...
-inline const char* message_prefix(const std::exception& e) {
-  if (dynamic_cast<const usage_error*>(&e)) return "squall: ";
-  if (dynamic_cast<const input_error*>(&e)) return "squall: error: ";
-  if (dynamic_cast<const diverged_error*>(&e)) return "squall: diverged: ";
-  if (dynamic_cast<const not_implemented_error*>(&e)) return "squall: not implemented yet: ";
-  return "squall: internal error: ";
+/// \brief What an error that ends a command means: the words the console and run.log
+/// introduce its message with, and the exit status, both by its kind.
+struct error_report {
+  const char* prefix;
+  exit_status status;
+};
+inline error_report report_of(const std::exception& e) {
+  if (dynamic_cast<const usage_error*>(&e)) return {"squall: ", exit_bad_input};
+  if (dynamic_cast<const input_error*>(&e)) return {"squall: error: ", exit_bad_input};
+  if (dynamic_cast<const diverged_error*>(&e)) return {"squall: diverged: ", exit_diverged};
+  if (dynamic_cast<const not_implemented_error*>(&e)) return {"squall: not implemented yet: ", exit_not_implemented};
+  return {"squall: internal error: ", exit_internal};
 }
 
 }  // namespace squall::program

@@ -62,7 +62,7 @@ class run_log {
   /// \brief The run's error, as the last line of the log, introduced as on the console
   /// (which gets it from the caller's handler).
   void error(const std::exception& e) {
-    if (m_file.is_open()) m_file << message_prefix(e) << e.what() << "\n" << std::flush;
+    if (m_file.is_open()) m_file << report_of(e).prefix << e.what() << "\n" << std::flush;
   }
 
  private:

@@ -36,6 +36,14 @@ inline std::string read_text(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// \brief Whether the file at p starts with the PNG signature.
+inline bool is_png(const std::filesystem::path& p) { return read_text(p).substr(0, 8) == "\x89PNG\r\n\x1a\n"; }
+
+/// \brief Whether text ends with tail (a log's last line).
+inline bool ends_with(const std::string& text, const std::string& tail) {
+  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 /// \brief The numeric rows of CSV text after its header line (returned in `header`).
 inline std::vector<std::vector<double>> csv_rows(const std::string& text, std::string& header) {
   std::istringstream in(text);

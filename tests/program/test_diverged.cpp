@@ -65,8 +65,8 @@ TEST_CASE("a steady run that diverges exits 3 naming iteration, block and cell, 
   CHECK(m[6].str() == (out / "flow.vtm").string());
   // run.log ends with the message as the console has it
   const std::string log = read_text(out / "run.log");
-  REQUIRE(log.size() > r.err.size());
-  CHECK(log.substr(log.size() - r.err.size()) == r.err);
+  CHECK(log.size() > r.err.size());  // what the run printed before it
+  CHECK(ends_with(log, r.err));
   // convergence.csv holds the iterations before the bad one
   std::string header;
   const auto rows = read_csv(out / "convergence.csv", header);
@@ -110,8 +110,8 @@ TEST_CASE("an unsteady run that diverges exits 3 naming the physical step, with 
   CHECK(step >= 2);
   CHECK(m[2].str() == (out / "flow.vtm").string());
   const std::string log = read_text(out / "run.log");
-  REQUIRE(log.size() > r.err.size());
-  CHECK(log.substr(log.size() - r.err.size()) == r.err);
+  CHECK(log.size() > r.err.size());  // what the run printed before it
+  CHECK(ends_with(log, r.err));
   // the history up to the last good step (t = 0 and each step done)
   std::string header;
   const auto rows = read_csv(out / "history_fixed.csv", header);

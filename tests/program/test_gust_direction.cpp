@@ -79,7 +79,7 @@ TEST_CASE("subiterations.csv holds every subiteration of every step, and the New
   REQUIRE(r.status == 0);
   CHECK(read_text(dir / "o" / "run.log") == r.out);  // the log is what the run printed
   // a flow run draws the paper's Fig. 3 beside history.png: CN, CA and CM of history.csv
-  CHECK(read_text(dir / "o" / "forces.png").substr(0, 8) == "\x89PNG\r\n\x1a\n");
+  CHECK(is_png(dir / "o" / "forces.png"));
   const std::string gp = read_text(dir / "o" / "forces.gp");
   for (const char* c : {"'CN'", "'CA'", "'CM'", "'history.csv'"}) CHECK(gp.find(c) != std::string::npos);
   CHECK(r.out.find("forces.png") == std::string::npos);  // (plot_history warns naming the file)

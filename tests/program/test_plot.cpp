@@ -19,7 +19,6 @@ using namespace squall::program::test;
 namespace fs = std::filesystem;
 
 namespace {
-bool is_png(const fs::path& p) { return read_text(p).substr(0, 8) == "\x89PNG\r\n\x1a\n"; }
 
 void write_convergence(const fs::path& csv) {
   std::ostringstream os;
