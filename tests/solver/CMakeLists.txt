@@ -1,5 +1,6 @@
 squall_test(test_freestream test_freestream.cpp)
 squall_test(test_farfield test_farfield.cpp)
+squall_test(test_batched_passes test_batched_passes.cpp)
 squall_test(test_interface test_interface.cpp)
 squall_test(test_halo_orientations test_halo_orientations.cpp)
 squall_test(test_field test_field.cpp)

@@ -243,10 +243,25 @@ inline complex_step_batch<A> log(const complex_step_batch<A>& x) {
   return {xsimd::log(x.real()), x.imag() / x.real()};
 }
 
-/// \brief True when every lane's real part is finite.
+/// \brief True when every lane is finite (complex: real and imaginary parts).
 inline bool all_finite(double x) { return std::isfinite(x); }
 inline bool all_finite(const std::complex<double>& x) {
   return std::isfinite(x.real()) && std::isfinite(x.imag());
+}
+template <class A>
+inline bool all_finite(const xsimd::batch<double, A>& x) {
+  return xsimd::all(xsimd::isfinite(x));
+}
+template <class A>
+inline bool all_finite(const complex_step_batch<A>& x) {
+  return xsimd::all(xsimd::isfinite(x.real()) && xsimd::isfinite(x.imag()));
+}
+
+/// \brief True when every lane's real part is > 0 (false for NaN).
+template <scalar T>
+inline bool all_positive(const T& x) {
+  if constexpr (is_batch_v<T>) return xsimd::all(real_part(x) > decltype(real_part(x))(0.0));
+  else return real_part(x) > 0.0;
 }
 
 }  // namespace squall

@@ -4,8 +4,11 @@
 /// patch are set from the interior (and the free stream), so the interior flux stencil
 /// needs no special case at a boundary.
 
+#include <array>
 #include <functional>
+#include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include "squall/gas/freestream.hpp"
 #include "squall/gas/ideal_gas.hpp"
@@ -43,7 +46,8 @@ state<T, Dim> farfield_state(const ideal_gas& gas, const state<T, Dim>& wi,
   // rho_b = (cb^2 / (g s))^(1/(g-1)) = rho_r (cb^2 / c_r^2)^(1/(g-1)), c_r^2 = g p_r / rho_r
   // (one pow, of a ratio near 1, not two of rho)
   state<T, Dim> wb;
-  wb[0] = wr[0] * pow(cb * cb * wr[0] / (T(g) * wr[Dim + 1]), 1.0 / (g - 1.0));
+  // (pow_positive: the ratio is positive for physical states, and near 1)
+  wb[0] = wr[0] * pow_positive(cb * cb * wr[0] / (T(g) * wr[Dim + 1]), 1.0 / (g - 1.0));
   for (int d = 0; d < Dim; ++d) wb[1 + d] = wr[1 + d] + (vnb - vnr) * n[d];
   wb[Dim + 1] = wb[0] * cb * cb / T(g);
   // supersonic normal flow: all from upstream
@@ -112,90 +116,147 @@ void patch_cell_range(const std::array<int, 3>& n, const bc_patch& p, int (&lo)[
   }
 }
 
-/// \brief Visit the face cells of a patch: f(interior cell (i,j,k), face index cell).
+/// \brief Visit the rows of patch p along its first tangential direction t0 =
+/// tangential_dirs(dir)[0] (i on faces normal to j and k): f(c, fc, a0, a1) with c the
+/// interior face cell and fc its face at t0 = 0 (c[t0] = fc[t0] = 0) and a0 <= a <= a1
+/// the patch's cells along t0.
 template <int Dim, class Real, class F>
-void for_each_patch_cell(const block<Dim, Real>& B, const bc_patch& p, F&& f) {
+void for_each_patch_row(const block<Dim, Real>& B, const bc_patch& p, F&& f) {
   const auto n = B.n_cells();
   const auto t = tangential_dirs(p.face.dir);
   int lo[2], hi[2];
   patch_cell_range<Dim>(n, p, lo, hi);
-  for (int b = lo[1]; b <= hi[1]; ++b)
-    for (int a = lo[0]; a <= hi[0]; ++a) {
-      std::array<int, 3> c{0, 0, 0};
-      c[p.face.dir] = p.face.side == 0 ? 0 : n[p.face.dir] - 1;
-      c[t[0]] = a;
-      c[t[1]] = b;
-      std::array<int, 3> fc = c;
-      fc[p.face.dir] += p.face.side;
+  for (int b = lo[1]; b <= hi[1]; ++b) {
+    std::array<int, 3> c{0, 0, 0};
+    c[p.face.dir] = p.face.side == 0 ? 0 : n[p.face.dir] - 1;
+    c[t[1]] = b;
+    std::array<int, 3> fc = c;
+    fc[p.face.dir] += p.face.side;
+    f(c, fc, lo[0], hi[0]);
+  }
+}
+
+/// \brief Visit the face cells of a patch, row by row (for_each_patch_row): f(interior
+/// cell (i,j,k), face index cell).
+template <int Dim, class Real, class F>
+void for_each_patch_cell(const block<Dim, Real>& B, const bc_patch& p, F&& f) {
+  const int t0 = tangential_dirs(p.face.dir)[0];
+  for_each_patch_row(B, p, [&](std::array<int, 3> c, std::array<int, 3> fc, int a0, int a1) {
+    for (int a = a0; a <= a1; ++a) {
+      c[t0] = fc[t0] = a;
       f(c, fc);
     }
+  });
 }
+
+namespace detail {
+
+/// \brief Both ghost layers of lanes_v<T> consecutive face cells of patch p (T a batch:
+/// cells along i, which is tangential to faces normal to j and k): i1 the padded index of
+/// the first interior cell next to the face, f that of its face. One kernel for the
+/// scalar and the batch paths. Prescribed patches are not handled here (their callback
+/// takes one point at a time: apply_bc).
+template <class T, int Dim, class Real>
+void set_patch_ghosts(const block<Dim, Real>& B, const bc_patch& p, const bc_context<Dim, Real>& ctx,
+                      cell_field<Real, n_vars<Dim>>& w,
+                      std::type_identity_t<const std::array<std::vector<Real>, Dim>*> sdot,
+                      std::ptrdiff_t i1, std::ptrdiff_t f) {
+  const int d = p.face.dir;
+  const int out = p.face.side == 0 ? -1 : 1;
+  const std::ptrdiff_t s = B.stride(d) * out;  // towards the ghosts
+  const std::ptrdiff_t g1 = i1 + s, g2 = i1 + 2 * s;
+  const std::ptrdiff_t i2 = B.n(d) > 1 ? i1 - s : i1;
+  vec<T, Dim> S;
+  for (int c = 0; c < Dim; ++c) S[c] = simd_load<T>(B.face_component(d, c).data() + f);
+  // A zero-area face (a grid axis, e.g. ahead of the SST nose on the subsonic grid)
+  // carries no flux: its normal is taken as 0, so wall and symmetry ghosts copy the
+  // interior (no NaN from 0 / 0). A positive area is used as it is.
+  const T area = norm(S), safe_area = select(greater(area, T(0.0)), area, T(1.0));
+  vec<T, Dim> nrm;  // outward unit normal
+  for (int e = 0; e < Dim; ++e) nrm[e] = T(double(out)) * S[e] / safe_area;
+  const auto w1 = load_cells<T>(w, i1), w2 = load_cells<T>(w, i2);
+  // outward normal speed of the face: s_dot = x_dot . S with S along +d
+  const T vb = sdot ? T(double(out)) * simd_load<T>((*sdot)[d].data() + f) / safe_area : T(0.0);
+  state<T, Dim> w_inf;
+  for (std::size_t v = 0; v < n_vars<Dim>; ++v) w_inf[v] = T(ctx.w_inf[v]);
+  switch (p.type) {
+    case bc_type::wall:
+    case bc_type::symmetry:
+      if (p.type == bc_type::wall && ctx.no_slip) {
+        store_cells(w, g1, no_slip_state<Dim>(w1, nrm, vb));
+        store_cells(w, g2, no_slip_state<Dim>(w2, nrm, vb));
+        break;
+      }
+      store_cells(w, g1, mirror_state<Dim>(w1, nrm, vb));
+      store_cells(w, g2, mirror_state<Dim>(w2, nrm, vb));
+      break;
+    case bc_type::farfield: {
+      const auto wb = shift_normal_velocity<Dim>(
+          farfield_state<Dim>(*ctx.gas, shift_normal_velocity<Dim>(w1, nrm, -vb),
+                              shift_normal_velocity<Dim>(w_inf, nrm, -vb), nrm),
+          nrm, vb);
+      store_cells(w, g1, wb);
+      store_cells(w, g2, wb);
+      break;
+    }
+    case bc_type::supersonic_inflow:
+      store_cells(w, g1, w_inf);
+      store_cells(w, g2, w_inf);
+      break;
+    case bc_type::supersonic_outflow:
+    case bc_type::extrapolate:
+      store_cells(w, g1, w1);
+      store_cells(w, g2, w1);
+      break;
+    case bc_type::prescribed:
+      throw std::logic_error("set_patch_ghosts: prescribed patches go point by point (apply_bc)");
+  }
+}
+
+}  // namespace detail
 
 /// \brief Set both ghost layers of patch p in the primitive field w.
 /// sdot, when given, holds the faces' normal volume rates (moving grid, field-velocity
 /// gust): walls and symmetry planes then reflect the velocity relative to the face, and
 /// the far field takes its characteristics relative to the moving boundary.
+/// On faces normal to j or k the patch's rows along i go in batches (for_each_batch: a
+/// ghost's value comes from interior cells only, so an overlapped tail batch stores the
+/// same bits again); on faces normal to i, whose cells are a row apart, cell by cell.
+/// The far field was 5.6 % of the headline benchmark's time cell by cell (bench/README.md,
+/// session 13).
 template <int Dim, class Real>
 void apply_bc(const block<Dim, Real>& B, const bc_patch& p, const bc_context<Dim, Real>& ctx,
               cell_field<Real, n_vars<Dim>>& w,
               std::type_identity_t<const std::array<std::vector<Real>, Dim>*> sdot = nullptr) {
   const int d = p.face.dir;
-  const int out = p.face.side == 0 ? -1 : 1;
-  const std::ptrdiff_t s = B.stride(d) * out;  // towards the ghosts
-  for_each_patch_cell(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc) {
-    const std::ptrdiff_t i1 = B.idx(c), g1 = i1 + s, g2 = i1 + 2 * s;
-    const std::ptrdiff_t i2 = B.n(d) > 1 ? i1 - s : i1;
-    auto S = B.face_vector(d, B.idx(fc));
-    // A zero-area face (a grid axis, e.g. ahead of the SST nose on the subsonic grid)
-    // carries no flux: its normal is taken as 0, so wall and symmetry ghosts copy the
-    // interior (no NaN from 0 / 0). A positive area is used as it is.
-    const Real area = norm(S), safe_area = select(greater(area, Real(0.0)), area, Real(1.0));
-    vec<Real, Dim> nrm;  // outward unit normal
-    for (int e = 0; e < Dim; ++e) nrm[e] = Real(out) * S[e] / safe_area;
-    const auto w1 = w.get(i1), w2 = w.get(i2);
-    // outward normal speed of the face: s_dot = x_dot . S with S along +d
-    const Real vb = sdot ? Real(out) * (*sdot)[d][B.idx(fc)] / safe_area : Real(0.0);
-    switch (p.type) {
-      case bc_type::wall:
-      case bc_type::symmetry:
-        if (p.type == bc_type::wall && ctx.no_slip) {
-          w.set(g1, no_slip_state<Dim>(w1, nrm, vb));
-          w.set(g2, no_slip_state<Dim>(w2, nrm, vb));
-          break;
-        }
-        w.set(g1, mirror_state<Dim>(w1, nrm, vb));
-        w.set(g2, mirror_state<Dim>(w2, nrm, vb));
-        break;
-      case bc_type::farfield: {
-        const auto wb = shift_normal_velocity<Dim>(
-            farfield_state<Dim>(*ctx.gas, shift_normal_velocity<Dim>(w1, nrm, -vb),
-                                shift_normal_velocity<Dim>(ctx.w_inf, nrm, -vb), nrm),
-            nrm, vb);
-        w.set(g1, wb);
-        w.set(g2, wb);
-        break;
-      }
-      case bc_type::supersonic_inflow:
-        w.set(g1, ctx.w_inf);
-        w.set(g2, ctx.w_inf);
-        break;
-      case bc_type::supersonic_outflow:
-      case bc_type::extrapolate:
-        w.set(g1, w1);
-        w.set(g2, w1);
-        break;
-      case bc_type::prescribed: {
-        // ghost centres by reflecting interior centres through the face centre
-        const auto xf = B.face_centre(d, fc[0], fc[1], fc[2]);
-        const auto x1 = B.cell_centre(c[0], c[1], c[2]);
-        auto c2 = c;
-        c2[d] -= out * (B.n(d) > 1 ? 1 : 0);
-        const auto x2 = B.cell_centre(c2[0], c2[1], c2[2]);
-        w.set(g1, ctx.prescribed(Real(2.0) * xf - x1));
-        w.set(g2, ctx.prescribed(Real(2.0) * xf - x2));
-        break;
-      }
-    }
+  if (p.type == bc_type::prescribed) {
+    const int out = p.face.side == 0 ? -1 : 1;
+    const std::ptrdiff_t s = B.stride(d) * out;
+    for_each_patch_cell(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc) {
+      // ghost centres by reflecting interior centres through the face centre
+      const std::ptrdiff_t i1 = B.idx(c);
+      const auto xf = B.face_centre(d, fc[0], fc[1], fc[2]);
+      const auto x1 = B.cell_centre(c[0], c[1], c[2]);
+      auto c2 = c;
+      c2[d] -= out * (B.n(d) > 1 ? 1 : 0);
+      const auto x2 = B.cell_centre(c2[0], c2[1], c2[2]);
+      w.set(i1 + s, ctx.prescribed(Real(2.0) * xf - x1));
+      w.set(i1 + 2 * s, ctx.prescribed(Real(2.0) * xf - x2));
+    });
+    return;
+  }
+  if (d == 0) {
+    for_each_patch_cell(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc) {
+      detail::set_patch_ghosts<Real>(B, p, ctx, w, sdot, B.idx(c), B.idx(fc));
+    });
+    return;
+  }
+  // faces normal to j or k: the rows run along i
+  for_each_patch_row(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc, int a0, int a1) {
+    const std::ptrdiff_t i0 = B.idx(c), f0 = B.idx(fc);  // cell and face i = 0 of the row
+    for_each_batch<Real>(a0, a1 + 1, [&](auto tag, int a, int) {
+      detail::set_patch_ghosts<decltype(tag)>(B, p, ctx, w, sdot, i0 + a, f0 + a);
+    });
   });
 }
 

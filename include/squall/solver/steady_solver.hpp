@@ -1085,14 +1085,19 @@ class euler_solver {
     });
   }
 
-  /// Whether every new state Q + dQ of block b passes check_state.
+  /// Whether every new state Q + dQ of block b passes check_state: rows along i in
+  /// batches (the cell by cell check was about 3 % of the headline benchmark's time:
+  /// bench/README.md, session 13); the failing cell is found by apply_update.
   bool states_ok(std::size_t b) const {
     std::atomic<bool> ok{true};
     const auto& d = dq(b);
-    each_row_threads(b, [&](int lo, int hi) {  // a slab checks its cells up to its first failure
+    each_row_threads(b, [&](int lo, int hi) {  // a slab checks its rows up to its first failure
       bool part = true;
       for_rows(b, lo, hi, [&](std::ptrdiff_t p0) {
-        for (int i = 0; i < m_blocks[b].n(0); ++i) part = part && state_ok(m_q[b].get(p0 + i) + d.get(p0 + i));
+        if (part)
+          for_each_batch<Real>(0, m_blocks[b].n(0), [&]<class T>(T, int i, int) {
+            part = part && state_ok(load_cells<T>(m_q[b], p0 + i) + load_cells<T>(d, p0 + i));
+          });
       });
       if (!part) ok.store(false, std::memory_order_relaxed);
     });
@@ -1194,12 +1199,14 @@ class euler_solver {
     return m_set.cfl_start * std::pow(m_set.cfl / m_set.cfl_start, t);
   }
 
-  bool state_ok(const state<Real, Dim>& u) const {
-    const double rho = to_double(u[0]);
-    const double p = to_double(m_gas.pressure<Dim>(u));
-    bool finite = std::isfinite(rho) && std::isfinite(p);
-    for (const auto& x : u) finite = finite && all_finite(x);  // complex: imaginary parts too
-    return rho > 0.0 && p > 0.0 && finite;
+  /// Every lane of u has positive density and pressure, and every part of it is finite
+  /// (complex: the imaginary parts too).
+  template <class T>
+  bool state_ok(const state<T, Dim>& u) const {
+    const T p = m_gas.pressure<Dim>(u);
+    bool finite = all_finite(p);
+    for (const auto& x : u) finite = finite && all_finite(x);
+    return all_positive(u[0]) && all_positive(p) && finite;
   }
 
   void check_state(const state<Real, Dim>& u, int b, int i, int j, int k) const {

@@ -502,29 +502,22 @@ void baldwin_lomax(const block<Dim, Real>& B, const std::vector<bc_patch>& walls
   for (const auto& p : walls) {
     const int d = p.face.dir;
     const int out = p.face.side == 0 ? -1 : 1;
-    const auto t = tangential_dirs(d);
-    int lo[2], hi[2];
-    patch_cell_range<Dim>(n, p, lo, hi);
-    for (int b = lo[1]; b <= hi[1]; ++b) {
-      std::array<int, 3> c{0, 0, 0};
-      c[d] = p.face.side == 0 ? 0 : n[d] - 1;
-      c[t[1]] = b;
+    const int t0 = tangential_dirs(d)[0];
+    for_each_patch_row(B, p, [&](const std::array<int, 3>& c, const std::array<int, 3>& fc0, int a0, int a1) {
       auto lines = [&](auto tag, int a) {
         using T = decltype(tag);
-        std::array<int, 3> ca = c;
-        ca[t[0]] = a;
-        std::array<int, 3> fc = ca;
-        fc[d] += p.face.side;
+        std::array<int, 3> ca = c, fc = fc0;
+        ca[t0] = fc[t0] = a;
         if constexpr (is_batch_v<T>)
           detail::bl::wall_lines<T>(B, d, out, ca, fc, w, mu, om, k, dist, mut, lb_lanes);
         else
           detail::bl::wall_lines<T>(B, d, out, ca, fc, w, mu, om, k, dist, mut, lb_one);
       };
-      int a = lo[0];
-      if (L > 1 && t[0] == 0)
-        for (; a + L <= hi[0] + 1; a += L) lines(lines_t{}, a);
-      for (; a <= hi[0]; ++a) lines(Real{}, a);
-    }
+      int a = a0;
+      if (L > 1 && t0 == 0)
+        for (; a + L <= a1 + 1; a += L) lines(lines_t{}, a);
+      for (; a <= a1; ++a) lines(Real{}, a);
+    });
   }
   // wakes (Baldwin & Lomax 1978, outer formulation in wakes): on the lines crossing a
   // wake centreline, y from the centreline, F(y) = y |omega| (the exponential damping
