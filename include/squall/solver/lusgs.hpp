@@ -66,16 +66,19 @@ template <int Dim, class T>
 
 namespace detail {
 /// \brief Cache lines to prefetch: `lines` consecutive lines from each of the streams'
-/// starts; issue(m) prefetches the m-th of count (stream m / lines). (A cursor over
-/// streams and offsets, and a list of the addresses, were tried: both cost more
-/// instructions than the two divisions by `lines`: bench/README.md, session 12.)
+/// starts; issue(s) prefetches all of stream s. (Stream by stream: one prefetch issued
+/// line by line, with a division and a remainder by `lines` each, was 19 % of the
+/// sweeps' instructions on a 32^3 block; a cursor over streams and offsets and a list of
+/// the addresses cost more still: bench/README.md, sessions 12 and 13.)
 struct prefetch_list {
   static constexpr std::size_t max_streams = 64;
   std::array<const char*, max_streams> at{};
-  std::size_t n_streams = 0, lines = 0, count = 0;
+  std::size_t n_streams = 0, lines = 0;
   template <class Real>
   void add(const Real* x) { at[n_streams++] = reinterpret_cast<const char*>(x); }
-  void issue(std::size_t m) const { __builtin_prefetch(at[m / lines] + 64 * std::ptrdiff_t(m % lines), 0, 3); }
+  void issue(std::size_t s) const {
+    for (std::size_t l = 0; l < lines; ++l) __builtin_prefetch(at[s] + 64 * l, 0, 3);
+  }
 };
 }  // namespace detail
 
@@ -117,7 +120,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   // line its thread sweeps next in its lines j0 <= j < j1 of each plane (forward: j + 1,
   // or the next plane's j0; backward: j - 1, or the plane below's j1 - 1): its own
   // cells' q, dq and rhs, its face vectors and radii (and D's), q and dq of its
-  // k-neighbours; issue(m) prefetches the m-th of count cache lines. Only a hint (no
+  // k-neighbours; issue(s) prefetches the lines of stream s. Only a hint (no
   // effect on the results).
   static_assert(5 * N + 4 * Dim + Dim <= detail::prefetch_list::max_streams);
   const auto prefetch_next = [&](int j, int k, bool forward, int j0, int j1) {
@@ -149,7 +152,6 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     else  // D's radii of the upper faces
       for (int d = 1; d < Dim; ++d) L.add(lam[d].data() + p + B.stride(d));
     L.lines = (std::size_t(ni + 3) * sizeof(Real) + 63) / 64 + 1;
-    L.count = L.n_streams * L.lines;
     return L;
   };
   // line (j, k): forward (lower) sweep, cell (i,j,k) needs the final dq of its lower
@@ -235,12 +237,14 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
     // bench/README.md, session 8), spread evenly over the cells. dq_{i-1} is carried in
     // registers.
     const auto pf = prefetch_next(j, k, forward, j0, j1);
-    std::size_t pi = 0;  // the prefetches issued so far
+    // the streams spread evenly over the cells: after cell n, ps = floor(n n_streams /
+    // (ni - 1)) streams are issued (acc = n n_streams - ps (ni - 1), no division)
+    std::size_t ps = 0, acc = 0;
     const std::type_identity<Real> t;
     state<Real, Dim> dqn = a_first;
     for (std::size_t v = 0; v < N; ++v) dq(v, p0 + i_first) = dqn[v];
     for (int n = 1; n < ni; ++n) {
-      for (const std::size_t e = pf.count * std::size_t(n) / std::size_t(ni - 1); pi < e; ++pi) pf.issue(pi);
+      for (acc += pf.n_streams; acc >= std::size_t(ni - 1); acc -= std::size_t(ni - 1)) pf.issue(ps++);
       const int i = forward ? n : ni - 1 - n;
       const std::ptrdiff_t p = p0 + i, nb = p + sg, pf0 = forward ? p : nb;
       const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
