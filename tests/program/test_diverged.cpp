@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -46,27 +47,40 @@ const std::string unsteady =
     "[run]\nanalysis = \"unsteady\"\n[unsteady]\ndt = 0.5\nsteps = 6\nsubiterations = 3\n"
     "[dynamics]\nmethod = \"fixed\"\n[gust]\ntype = \"sharp-edged\"\namplitude = 0.5\nfront_x = -0.5\n";
 
+/// Runs case `text` (written as NAME.toml in dir) into dir/NAME, which must exit 3 with
+/// the divergence message matching `what` (its groups in m); run.log must end with that
+/// message as the console printed it, after what the run printed before. Returns the
+/// output folder.
+std::filesystem::path run_diverging(const std::filesystem::path& dir, const std::string& name,
+                                    const std::string& text, const std::regex& what, std::string& err,
+                                    std::smatch& m) {
+  write_text(dir / (name + ".toml"), text);
+  const auto out = dir / name;
+  const auto r = cli({"run", (dir / (name + ".toml")).string(), "--out", out.string()});
+  CHECK(r.status == 3);
+  err = r.err;
+  INFO(err);
+  REQUIRE(std::regex_match(err, m, what));
+  const std::string log = read_text(out / "run.log");
+  CHECK(log.size() > err.size());  // what the run printed before it
+  CHECK(ends_with(log, err));
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("a steady run that diverges exits 3 naming iteration, block and cell, with the last good state written") {
   const scratch_cleanup cleanup;
   const auto dir = scratch_dir("diverged_steady");
-  write_text(dir / "s.toml", steady);
-  const auto out = dir / "s";
-  const auto r = cli({"run", (dir / "s.toml").string(), "--out", out.string()});
-  CHECK(r.status == 3);
-  INFO(r.err);
+  std::string err;
   std::smatch m;
   const std::regex what("^squall: diverged: the solution diverged at iteration ([0-9]+), block ([0-9]+) cell \\(([0-9]+),([0-9]+)\\): "
                         "density [-0-9.e]+, pressure (-[0-9.e]+|-?nan); the last good state is in (.*)\n$");
-  REQUIRE(std::regex_match(r.err, m, what));
+  const auto out = run_diverging(dir, "s", steady, what, err, m);
+  INFO(err);
   const int it = std::stoi(m[1].str());
   CHECK(it >= 2);  // so the last good state is not the free stream
   CHECK(m[6].str() == (out / "flow.vtm").string());
-  // run.log ends with the message as the console has it
-  const std::string log = read_text(out / "run.log");
-  CHECK(log.size() > r.err.size());  // what the run printed before it
-  CHECK(ends_with(log, r.err));
   // convergence.csv holds the iterations before the bad one
   std::string header;
   const auto rows = read_csv(out / "convergence.csv", header);
@@ -97,21 +111,15 @@ TEST_CASE("a steady run that diverges exits 3 naming iteration, block and cell, 
 TEST_CASE("an unsteady run that diverges exits 3 naming the physical step, with the history so far") {
   const scratch_cleanup cleanup;
   const auto dir = scratch_dir("diverged_unsteady");
-  write_text(dir / "u.toml", unsteady);
-  const auto out = dir / "u";
-  const auto r = cli({"run", (dir / "u.toml").string(), "--out", out.string()});
-  CHECK(r.status == 3);
-  INFO(r.err);
+  std::string err;
   std::smatch m;
   const std::regex what("^squall: diverged: the solution diverged at iteration [0-9]+, block [0-9]+ cell \\([0-9]+,[0-9]+\\): "
                         "density .*, pressure .* \\(fixed, physical step ([0-9]+)\\); the last good state is in (.*)\n$");
-  REQUIRE(std::regex_match(r.err, m, what));
+  const auto out = run_diverging(dir, "u", unsteady, what, err, m);
+  INFO(err);
   const int step = std::stoi(m[1].str());
   CHECK(step >= 2);
   CHECK(m[2].str() == (out / "flow.vtm").string());
-  const std::string log = read_text(out / "run.log");
-  CHECK(log.size() > r.err.size());  // what the run printed before it
-  CHECK(ends_with(log, r.err));
   // the history up to the last good step (t = 0 and each step done)
   std::string header;
   const auto rows = read_csv(out / "history_fixed.csv", header);
