@@ -142,9 +142,7 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
       }
     }
     for (int d = 0; d < Dim; ++d) {
-      // backward: the upper j-face is the line just swept's own (in cache)
       const std::ptrdiff_t pd = forward || d == 0 ? p : p + B.stride(d);
-      if (!forward && d == 1) continue;
       for (int c = 0; c < Dim; ++c) L.add(B.face_component(d, c).data() + pd);
       L.add(lam[d].data() + pd);
     }
