@@ -215,7 +215,7 @@ void check_sweeps(std::array<int, 3> n) {
     for (std::size_t v = 0; v < n_vars<Dim>; ++v) nerr = std::max(nerr, double(std::abs(same(v, p) - refneg(v, p))));
   });
   CHECK(nerr <= 1e-14 * dmax);
-  // the hyperplane order of two and three threads inside the block: the same bits
+  // two and three threads inside the block (the pipeline over j): the same bits
   if constexpr (Dim == 3) {
     const std::size_t old_min = min_parallel_cells();
     const int old_threads = max_threads();
@@ -240,3 +240,11 @@ void check_sweeps(std::array<int, 3> n) {
 TEST_CASE("lusgs_sweeps: 3D, real, against the reference and the system") { check_sweeps<3, double>({13, 6, 5}); }
 TEST_CASE("lusgs_sweeps: 2D, real") { check_sweeps<2, double>({11, 7, 1}); }
 TEST_CASE("lusgs_sweeps: 3D, complex step") { check_sweeps<3, std::complex<double>>({9, 5, 4}); }
+// The recursion runs the lines of a batch's width of planes in its lanes, a batch's width
+// of cells at a time: lines shorter than a batch (one round, stored in part), planes not
+// a multiple of it (lanes with no line), more threads than lines per plane and batch
+TEST_CASE("lusgs_sweeps: 3D, short lines, uneven groups of planes") {
+  check_sweeps<3, double>({3, 5, 6});
+  check_sweeps<3, double>({6, 2, 9});
+  check_sweeps<3, std::complex<double>>({2, 3, 7});
+}

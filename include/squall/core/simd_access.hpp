@@ -125,6 +125,62 @@ inline void simd_store(Real* p, const T& x) {
     *p = x;
 }
 
+/// \brief The L x L transpose, L = lanes_v<T>: out[s] holds rows[g][off + s] in lane g
+/// (rows[g] + off .. + L - 1 readable). The LU-SGS recursion runs L lines in the lanes of
+/// one batch and reads their rows L cells at a time this way. AVX (4 doubles): unpacks
+/// and 128-bit lane swaps, 8 shuffles for 16 values; other batches through a small array
+/// (complex steps: their storage is interleaved, the shuffles are the load's).
+template <class T, class Real>
+inline void load_transposed(const Real* const* rows, std::ptrdiff_t off, T* out) {
+  constexpr std::size_t L = lanes_v<T>;
+  if constexpr (L == 1) {
+    out[0] = T(rows[0][off]);
+  } else {
+#if defined(__AVX__)
+    if constexpr (std::is_same_v<T, xsimd::batch<double, typename T::arch_type>> && L == 4) {
+      const __m256d r0 = _mm256_loadu_pd(rows[0] + off), r1 = _mm256_loadu_pd(rows[1] + off);
+      const __m256d r2 = _mm256_loadu_pd(rows[2] + off), r3 = _mm256_loadu_pd(rows[3] + off);
+      const __m256d a = _mm256_unpacklo_pd(r0, r1), b = _mm256_unpackhi_pd(r0, r1);
+      const __m256d c = _mm256_unpacklo_pd(r2, r3), d = _mm256_unpackhi_pd(r2, r3);
+      out[0] = T(_mm256_permute2f128_pd(a, c, 0x20));
+      out[1] = T(_mm256_permute2f128_pd(b, d, 0x20));
+      out[2] = T(_mm256_permute2f128_pd(a, c, 0x31));
+      out[3] = T(_mm256_permute2f128_pd(b, d, 0x31));
+      return;
+    }
+#endif
+    alignas(64) Real t[L][L];
+    for (std::size_t s = 0; s < L; ++s)
+      for (std::size_t g = 0; g < L; ++g) t[s][g] = rows[g][off + std::ptrdiff_t(s)];
+    for (std::size_t s = 0; s < L; ++s) out[s] = simd_load<T>(t[s]);
+  }
+}
+
+/// \brief The inverse of load_transposed: rows[g][s] = lane g of in[s], 0 <= s < L.
+template <class T, class Real>
+inline void store_transposed(Real* const* rows, const T* in) {
+  constexpr std::size_t L = lanes_v<T>;
+  if constexpr (L == 1) {
+    rows[0][0] = in[0];
+  } else {
+#if defined(__AVX__)
+    if constexpr (std::is_same_v<T, xsimd::batch<double, typename T::arch_type>> && L == 4) {
+      const __m256d a = _mm256_unpacklo_pd(in[0], in[1]), b = _mm256_unpackhi_pd(in[0], in[1]);
+      const __m256d c = _mm256_unpacklo_pd(in[2], in[3]), d = _mm256_unpackhi_pd(in[2], in[3]);
+      _mm256_storeu_pd(rows[0], _mm256_permute2f128_pd(a, c, 0x20));
+      _mm256_storeu_pd(rows[1], _mm256_permute2f128_pd(b, d, 0x20));
+      _mm256_storeu_pd(rows[2], _mm256_permute2f128_pd(a, c, 0x31));
+      _mm256_storeu_pd(rows[3], _mm256_permute2f128_pd(b, d, 0x31));
+      return;
+    }
+#endif
+    alignas(64) Real t[L][L];
+    for (std::size_t s = 0; s < L; ++s) simd_store(t[s], in[s]);
+    for (std::size_t g = 0; g < L; ++g)
+      for (std::size_t s = 0; s < L; ++s) rows[g][s] = t[s][g];
+  }
+}
+
 /// \brief The lanes keep, keep + 1, ... of batch type T (true there, false below).
 template <class T>
 inline auto lanes_from(int keep) {

@@ -70,14 +70,31 @@ namespace detail {
 /// line by line, with a division and a remainder by `lines` each, was 19 % of the
 /// sweeps' instructions on a 32^3 block; a cursor over streams and offsets and a list of
 /// the addresses cost more still: bench/README.md, sessions 12 and 13.)
+template <std::size_t MaxStreams>
 struct prefetch_list {
-  static constexpr std::size_t max_streams = 64;
-  std::array<const char*, max_streams> at{};
+  std::array<const char*, MaxStreams> at{};
   std::size_t n_streams = 0, lines = 0;
   template <class Real>
   void add(const Real* x) { at[n_streams++] = reinterpret_cast<const char*>(x); }
   void issue(std::size_t s) const {
     for (std::size_t l = 0; l < lines; ++l) __builtin_prefetch(at[s] + 64 * l, 0, 3);
+  }
+};
+/// \brief The most streams of a group step of G lines: per line q, dq, rhs and each
+/// direction's face vector and radius, D's radii; q and dq of one line's k-neighbours.
+constexpr std::size_t sweep_streams(int dim, int g) {
+  const std::size_t n = std::size_t(dim) + 2;
+  return std::size_t(g) * (3 * n + std::size_t(dim) * (dim + 1) + std::size_t(dim)) + 2 * n;
+}
+
+/// \brief Issues a prefetch_list's streams evenly over `units` calls of tick() (after
+/// tick n, floor(n n_streams / units) of them; no division).
+template <class List>
+struct prefetch_spread {
+  const List& list;
+  std::size_t units, issued = 0, acc = 0;
+  void tick() {
+    for (acc += list.n_streams; acc >= units; acc -= units) list.issue(issued++);
   }
 };
 }  // namespace detail
@@ -90,12 +107,18 @@ struct prefetch_list {
 /// 1/(1+phi) in Eq. 2). Only the interior of dq is written (each cell by the forward
 /// sweep before any cell reads it); its halos are never read. rhs and dq may be the same
 /// field (the steady solver writes dQ over R): the forward sweep reads a cell's rhs only
-/// in its line's batched pass, before the line's recursion writes any of its cells, and
-/// no cell reads another's rhs.
+/// in its line's batched pass, before the recursion writes any of its cells, and no cell
+/// reads another's rhs.
 ///
-/// By i-lines: a line's terms from the neighbouring lines along j and k (final already)
-/// and F(q) of its i-neighbours go in batches along i (core/simd_access.hpp); only the
-/// recursion along i itself, dq_i from dq_{i-1}, is lane by lane.
+/// By i-lines, G at a time. A line's terms from the neighbouring lines along j and k
+/// (final already) and F(q) of its i-neighbours go in batches along i
+/// (core/simd_access.hpp). The recursion along i, dq_i from dq_{i-1}, runs G lines in the
+/// G lanes of one batch (3D; G = 1 in 2D, whose lines depend each on the one before):
+/// lines (s - g, k0 + g), g = 0 .. G - 1, are independent (each needs its lower
+/// neighbours (s - g - 1, k0 + g) and (s - g, k0 + g - 1), lines of step s - 1), so a
+/// group of G planes is swept in steps s, skewed by a line per plane, and the lanes read
+/// their rows G cells at a time through load_transposed. Each line's arithmetic is the
+/// same in any lane, so the results do not depend on which lines share a batch.
 template <int Dim, class Real, class Diag>
 void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
                   const cell_field<Real, n_vars<Dim>>& q, const std::array<std::vector<Real>, Dim>& lam,
@@ -105,6 +128,9 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
                   bool negate_rhs = false) {
   constexpr std::size_t N = n_vars<Dim>;
   constexpr bool diag_fn = !std::is_same_v<Diag, std::vector<Real>>;
+  // the recursion's batch: G lines in its lanes
+  using TG = std::conditional_t<Dim == 3, simd_t<Real>, Real>;
+  constexpr int G = int(lanes_v<TG>);
   const int ni = B.n(0), nj = B.n(1), nk = Dim == 3 ? B.n(2) : 1;
   const int nn[3] = {ni, nj, nk};
   const Real half(0.5 * offdiag_scale);  // phi^i / 2 in the unsteady form (Eq. 2)
@@ -116,100 +142,59 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
   const auto rate = [&]<class T>(std::type_identity<T>, int d, std::ptrdiff_t pf) {
     return sdot ? simd_load<T>((*sdot)[d].data() + pf) : T(0.0);
   };
-  // The operands a line reads from memory not touched by the line before it, for the
-  // line its thread sweeps next in its lines j0 <= j < j1 of each plane (forward: j + 1,
-  // or the next plane's j0; backward: j - 1, or the plane below's j1 - 1): its own
-  // cells' q, dq and rhs, its face vectors and radii (and D's), q and dq of its
-  // k-neighbours; issue(s) prefetches the lines of stream s. Only a hint (no
-  // effect on the results).
-  static_assert(5 * N + 4 * Dim + Dim <= detail::prefetch_list::max_streams);
-  const auto prefetch_next = [&](int j, int k, bool forward, int j0, int j1) {
-    detail::prefetch_list L;
-    int jn = forward ? j + 1 : j - 1, kn = k;  // (two lines ahead: slower, bench/README.md session 8)
-    if (jn == j1 || jn < j0) {
-      jn = forward ? j0 : j1 - 1;
-      kn = forward ? k + 1 : k - 1;
-    }
-    if (kn < 0 || kn >= nk) return L;
-    const std::ptrdiff_t p = B.idx(-1, jn, kn), s = forward ? -1 : 1;  // from the halo cell i = -1
-    for (std::size_t v = 0; v < N; ++v) {
-      L.add(q.data(v) + p);
-      L.add(dq.data(v) + p);
-      if (forward && rhs.data(0) != dq.data(0)) L.add(rhs.data(v) + p);  // (dQ over R: the same lines)
-      if (Dim == 3) {
-        L.add(q.data(v) + p + s * B.stride(Dim - 1));
-        L.add(dq.data(v) + p + s * B.stride(Dim - 1));
-      }
-    }
-    for (int d = 0; d < Dim; ++d) {
-      const std::ptrdiff_t pd = forward || d == 0 ? p : p + B.stride(d);
-      for (int c = 0; c < Dim; ++c) L.add(B.face_component(d, c).data() + pd);
-      L.add(lam[d].data() + pd);
-    }
-    if constexpr (!diag_fn) L.add(diag.data() + p);
-    else  // D's radii of the upper faces
-      for (int d = 1; d < Dim; ++d) L.add(lam[d].data() + p + B.stride(d));
-    L.lines = (std::size_t(ni + 3) * sizeof(Real) + 63) / 64 + 1;
-    return L;
-  };
-  // line (j, k): forward (lower) sweep, cell (i,j,k) needs the final dq of its lower
-  // neighbours, acc = rhs + sum 1/2 (dF_nb(S) + lam dq_nb), dq = acc / D; backward
-  // (upper) sweep with the upper neighbours, acc = sum 1/2 (dF_nb(S) - lam dq_nb),
-  // dq -= acc / D. Face of the lower neighbour: the cell's own; of the upper: the neighbour's.
-  // (one compiled copy for the serial and the pipelined sweeps: the same bits on any
-  // thread count, whatever the compiler would inline; a call per line costs nothing)
-  const auto line = [&](int j, int k, bool forward, int j0, int j1) SQUALL_ONE_COPY {
-    // per cell of the line: c (below), h = phi/(2D), h lambda_i
-    thread_local std::vector<Real> buf;
-    buf.resize((N + 2) * std::size_t(ni));
-    Real* c_b = buf.data();
-    Real* h_b = buf.data() + N * std::size_t(ni);
-    Real* hl_b = h_b + ni;
+  // Per line of a group: c (N rows), h = phi/(2D), h lambda_i, each row W long with G
+  // cells of room either side (the recursion reads whole groups of G cells).
+  const std::size_t W = std::size_t(ni) + 2 * G, per_line = (N + 2) * W;
+  // The batched pass of line (j, k) into its rows: everything but the i-neighbour's dq,
+  // so the recursion is dq_i = c + h lambda_i dq_nb +- h F(q_nb + dq_nb).S, c = a -+ h
+  // F(q_nb).S, with
+  //   forward:  a = (rhs + sum_{j,k} 1/2 (dF + lambda dq_nb)) / D,
+  //   backward: a = dq_i - (sum_{j,k} 1/2 (dF - lambda dq_nb)) / D,
+  // 1/D and c taken here in batches (the recursion's chain keeps the flux's one
+  // division; c lane by lane in the recursion was 4 % of the 30-block grid's
+  // instructions: bench/README.md, session 12); a_first: a of the line's first cell, whose
+  // dq it is (no i-neighbour). The row's tail is one more batch overlapping the last:
+  // every store here is of values computed from what the pass does not write, so the
+  // overlapped cells get their bits again. (One compiled copy per direction for every
+  // line, lane and thread: the same bits whichever lines share a group.)
+  const auto line_pass = [&]<bool Fwd, class Spread>(std::bool_constant<Fwd>, int j, int k, Real* rows, Real* a_first,
+                                        int a_stride, Spread& spread) SQUALL_ONE_COPY {
+    Real* c_b = rows + G;
+    Real* h_b = c_b + N * W;
+    Real* hl_b = h_b + W;
     const std::ptrdiff_t p0 = B.idx(0, j, k);
     const int id[3] = {0, j, k};
-    const std::ptrdiff_t sg = forward ? -1 : 1;
-    // the line's first cell has no i-neighbour: dq = a there
-    const int i_first = forward ? 0 : ni - 1;
-    state<Real, Dim> a_first;
-    // The batched pass: everything but the i-neighbour's dq, so the recursion below is
-    // dq_i = c + h lambda_i dq_nb +- h F(q_nb + dq_nb).S, c = a -+ h F(q_nb).S, with
-    //   forward:  a = (rhs + sum_{j,k} 1/2 (dF + lambda dq_nb)) / D,
-    //   backward: a = dq_i - (sum_{j,k} 1/2 (dF - lambda dq_nb)) / D,
-    // 1/D and c taken here in batches (the recursion's chain keeps the flux's one
-    // division; c lane by lane in the recursion was 4 % of the 30-block grid's
-    // instructions: bench/README.md, session 12).
-    // (the row's tail as one more batch overlapping the last: every store here is of
-    // values computed from what the pass does not write, so the overlapped cells get
-    // their bits again)
+    constexpr std::ptrdiff_t sg = Fwd ? -1 : 1;
+    const int i_first = Fwd ? 0 : ni - 1;
     for_each_batch<Real>(0, ni, [&](auto tag, int i, int) {
       using T = decltype(tag);
       constexpr int L = int(lanes_v<T>);
       const std::type_identity<T> t;
       const std::ptrdiff_t p = p0 + i;
+      spread.tick();
       state<T, Dim> acc;
-      if (forward) {
+      if constexpr (Fwd) {
         acc = load_cells<T>(rhs, p);
         if (negate_rhs)
           for (auto& a : acc) a = -a;
       } else
         for (auto& a : acc) a = T(0.0);
       for (int d = 1; d < Dim; ++d) {
-        if (forward ? id[d] == 0 : id[d] == nn[d] - 1) continue;
-        const std::ptrdiff_t nb = p + sg * B.stride(d), pf = forward ? p : nb;
+        if (Fwd ? id[d] == 0 : id[d] == nn[d] - 1) continue;
+        const std::ptrdiff_t nb = p + sg * B.stride(d), pf = Fwd ? p : nb;
         const auto qn = load_cells<T>(q, nb), dqn = load_cells<T>(dq, nb);
         const auto S = face(t, d, pf);
         const T sd = rate(t, d, pf);
         const auto df = conservative_flux<Dim>(gas, qn + dqn, S, sd) - conservative_flux<Dim>(gas, qn, S, sd);
         const T lm = simd_load<T>(lam[d].data() + pf);
-        for (std::size_t v = 0; v < N; ++v)
-          acc[v] += T(half) * (forward ? df[v] + lm * dqn[v] : df[v] - lm * dqn[v]);
+        for (std::size_t v = 0; v < N; ++v) acc[v] += T(half) * (Fwd ? df[v] + lm * dqn[v] : df[v] - lm * dqn[v]);
       }
       T dp;
       if constexpr (diag_fn) dp = diag(t, p);
       else dp = simd_load<T>(diag.data() + p);
       const T inv = T(1.0) / dp;
       state<T, Dim> a;
-      if (forward)
+      if constexpr (Fwd)
         for (std::size_t v = 0; v < N; ++v) a[v] = acc[v] * inv;
       else
         for (std::size_t v = 0; v < N; ++v) a[v] = simd_load<T>(dq.data(v) + p) - acc[v] * inv;
@@ -217,71 +202,211 @@ void lusgs_sweeps(const ideal_gas& gas, const block<Dim, Real>& B,
         Real lane[N][L];
         for (std::size_t v = 0; v < N; ++v) {
           simd_store(lane[v], a[v]);
-          a_first[v] = lane[v][i_first - i];
+          a_first[v * std::size_t(a_stride)] = lane[v][i_first - i];
         }
       }
       // F(q_nb).S of the i-neighbour (a halo value at the line's first cell: unused)
-      const std::ptrdiff_t nb = p + sg, pf = forward ? p : nb;
+      const std::ptrdiff_t nb = p + sg, pf = Fwd ? p : nb;
       const auto f0 = conservative_flux<Dim>(gas, load_cells<T>(q, nb), face(t, 0, pf), rate(t, 0, pf));
       const T h = T(half) * inv;
-      for (std::size_t v = 0; v < N; ++v) simd_store(c_b + v * ni + i, forward ? a[v] - h * f0[v] : a[v] + h * f0[v]);
+      for (std::size_t v = 0; v < N; ++v) simd_store(c_b + v * W + i, Fwd ? a[v] - h * f0[v] : a[v] + h * f0[v]);
       simd_store(h_b + i, h);
       simd_store(hl_b + i, h * simd_load<T>(lam[0].data() + pf));
     });
-    // The recursion along i, lane by lane: its chain dq_{i-1} -> F(q_{i-1} + dq_{i-1}).S
-    // (one division) -> dq_i bounds it (one fused multiply-add after the flux), and it
-    // touches only what the batched pass just brought in, so meanwhile the next line's
-    // operands are prefetched (without it the batched pass waits on their loads:
-    // bench/README.md, session 8), spread evenly over the cells. dq_{i-1} is carried in
-    // registers.
-    const auto pf = prefetch_next(j, k, forward, j0, j1);
-    // the streams spread evenly over the cells: after cell n, ps = floor(n n_streams /
-    // (ni - 1)) streams are issued (acc = n n_streams - ps (ni - 1), no division)
-    std::size_t ps = 0, acc = 0;
-    const std::type_identity<Real> t;
-    state<Real, Dim> dqn = a_first;
-    for (std::size_t v = 0; v < N; ++v) dq(v, p0 + i_first) = dqn[v];
-    for (int n = 1; n < ni; ++n) {
-      for (acc += pf.n_streams; acc >= std::size_t(ni - 1); acc -= std::size_t(ni - 1)) pf.issue(ps++);
-      const int i = forward ? n : ni - 1 - n;
-      const std::ptrdiff_t p = p0 + i, nb = p + sg, pf0 = forward ? p : nb;
-      const auto fn = conservative_flux<Dim>(gas, q.get(nb) + dqn, face(t, 0, pf0), rate(t, 0, pf0));
-      const Real h = h_b[i], hl = hl_b[i];
+  };
+  // The lines of group step s of the planes from k0 (forward: line (s - g, k0 + g) in
+  // lane g; backward, mirrored: (s + g, k0 - g)), those inside j0 <= j < j1, 0 <= k < nk.
+  struct lanes_of_step {
+    int j[G], k[G];
+    bool valid[G];
+    int first = -1;  // a valid lane (-1: none)
+  };
+  const auto step_lines = [&](bool fwd, int s, int k0, int j0, int j1) {
+    lanes_of_step l;
+    for (int g = 0; g < G; ++g) {
+      l.j[g] = fwd ? s - g : s + g;
+      l.k[g] = fwd ? k0 + g : k0 - g;
+      l.valid[g] = l.j[g] >= j0 && l.j[g] < j1 && l.k[g] >= 0 && l.k[g] < nk;
+      if (l.valid[g] && l.first < 0) l.first = g;
+    }
+    return l;
+  };
+  // The operands the lines of a group step read from memory not touched by the step
+  // before it (forward: step s + 1, or the next group's first step; backward: s - 1, or
+  // the group below's first): their own cells' q, dq and rhs, face vectors and radii
+  // (and D's), and lane 0's q and dq of its k-neighbours (lane g's are lane g - 1's of
+  // this step). Prefetched while this step's batched passes and recursion run (without
+  // it the batched pass waits on their loads: bench/README.md, session 8; during the
+  // recursion alone, now a third of a step, they came too late: session 14), issue(s) a
+  // stream at a time. Only a hint (no effect on the results).
+  using prefetch_t = detail::prefetch_list<detail::sweep_streams(Dim, G)>;
+  const auto prefetch_next = [&](bool fwd, int s, int k0, int j0, int j1) {
+    prefetch_t L;
+    int sn = fwd ? s + 1 : s - 1, kn = k0;
+    if (fwd ? sn >= j1 + G - 1 : sn <= j0 - G) {
+      sn = fwd ? j0 : j1 - 1;
+      kn = fwd ? k0 + G : k0 - G;
+    }
+    const auto next = step_lines(fwd, sn, kn, j0, j1);
+    if (next.first < 0) return L;
+    const std::ptrdiff_t sk = fwd ? -1 : 1;
+    for (int g = 0; g < G; ++g) {
+      if (!next.valid[g]) continue;
+      const std::ptrdiff_t p = B.idx(-1, next.j[g], next.k[g]);  // from the halo cell i = -1
       for (std::size_t v = 0; v < N; ++v) {
-        const Real b = c_b[v * ni + i] + hl * dqn[v];
-        dqn[v] = forward ? b + h * fn[v] : b - h * fn[v];
-        dq(v, p) = dqn[v];
+        L.add(q.data(v) + p);
+        L.add(dq.data(v) + p);
+        if (fwd && rhs.data(0) != dq.data(0)) L.add(rhs.data(v) + p);  // (dQ over R: the same lines)
+        if (Dim == 3 && g == 0 && next.k[g] + sk >= 0 && next.k[g] + sk < nk) {
+          L.add(q.data(v) + p + sk * B.stride(Dim - 1));
+          L.add(dq.data(v) + p + sk * B.stride(Dim - 1));
+        }
+      }
+      for (int d = 0; d < Dim; ++d) {
+        const std::ptrdiff_t pd = fwd || d == 0 ? p : p + B.stride(d);
+        for (int c = 0; c < Dim; ++c) L.add(B.face_component(d, c).data() + pd);
+        L.add(lam[d].data() + pd);
+      }
+      if constexpr (!diag_fn) L.add(diag.data() + p);
+      else  // D's radii of the faces the loop above did not take: forward the upper, backward the lower
+        for (int d = 1; d < Dim; ++d) L.add(lam[d].data() + p + (fwd ? B.stride(d) : 0));
+    }
+    L.lines = (std::size_t(ni + 3) * sizeof(Real) + 63) / 64 + 1;
+    return L;
+  };
+  // Group step s: the batched pass of each of its lines, then the recursion along i of
+  // all of them at once, G cells of each line per round (load_transposed: round m holds
+  // the cells n = mG .. mG + G - 1 in sweep order, n = i forward, ni - 1 - i backward);
+  // its chain dq_{n-1} -> F(q_{n-1} + dq_{n-1}).S (one division) -> dq_n bounds it (one
+  // fused multiply-add after the flux). A lane with no line runs a copy of a valid lane's and stores nothing;
+  // cells beyond a line's end (its last round) are computed from the halo and the next
+  // row's cells and not stored.
+  const auto group = [&]<bool Fwd>(std::bool_constant<Fwd> dir, int s, int k0, int j0, int j1) SQUALL_ONE_COPY {
+    const auto ln = step_lines(Fwd, s, k0, j0, j1);
+    if (ln.first < 0) return;
+    thread_local std::vector<Real> buf;
+    buf.resize(per_line * G);
+    alignas(64) Real a_first[N][G];
+    std::ptrdiff_t p0[G];
+    // the next step's operands, spread over this step's batched passes and rounds
+    const auto pf = prefetch_next(Fwd, s, k0, j0, j1);
+    constexpr int LB = int(lanes_v<simd_t<Real>>);
+    const int rounds = (ni + G - 1) / G, batches = ni >= LB ? (ni + LB - 1) / LB : ni;
+    int n_lines = 0;
+    for (int g = 0; g < G; ++g) n_lines += ln.valid[g];
+    detail::prefetch_spread<prefetch_t> spread{pf, std::size_t(n_lines * batches + rounds)};
+    for (int g = 0; g < G; ++g) {
+      const int gv = ln.valid[g] ? g : ln.first;
+      p0[g] = B.idx(0, ln.j[gv], ln.k[gv]);
+      if (ln.valid[g]) line_pass(dir, ln.j[g], ln.k[g], buf.data() + std::size_t(g) * per_line, &a_first[0][g], G, spread);
+    }
+    // rows of the valid lanes (an invalid lane reads the first valid lane's)
+    const Real* r_c[N][G];
+    const Real* r_q[N][G];
+    const Real* r_h[G];
+    const Real* r_hl[G];
+    const Real* r_S[Dim][G];
+    const Real* r_sd[G];
+    constexpr std::ptrdiff_t sg = Fwd ? -1 : 1, sf = Fwd ? 0 : 1;  // the i-neighbour; its face
+    for (int g = 0; g < G; ++g) {
+      const int gv = ln.valid[g] ? g : ln.first;
+      const Real* rows = buf.data() + std::size_t(gv) * per_line + G;
+      for (std::size_t v = 0; v < N; ++v) {
+        r_c[v][g] = rows + v * W;
+        r_q[v][g] = q.data(v) + p0[g] + sg;
+      }
+      r_h[g] = rows + N * W;
+      r_hl[g] = rows + (N + 1) * W;
+      for (int c = 0; c < Dim; ++c) r_S[c][g] = B.face_component(0, c).data() + p0[g] + sf;
+      r_sd[g] = sdot ? (*sdot)[0].data() + p0[g] + sf : nullptr;
+    }
+    state<TG, Dim> dqn;  // dq of the cell before, carried in registers; at first the lines' first cells'
+    for (std::size_t v = 0; v < N; ++v) dqn[v] = simd_load<TG>(a_first[v]);
+    for (int m = 0; m < rounds; ++m) {
+      spread.tick();
+      // the round's cells i = pos .. pos + G - 1 (sweep order: forward s, backward G - 1 - s)
+      const std::ptrdiff_t pos = Fwd ? m * G : ni - (m + 1) * G;
+      TG c[N][G], qn[N][G], h[G], hl[G], S[Dim][G], sd[G];
+      for (std::size_t v = 0; v < N; ++v) {
+        load_transposed(r_c[v], pos, c[v]);
+        load_transposed(r_q[v], pos, qn[v]);
+      }
+      load_transposed(r_h, pos, h);
+      load_transposed(r_hl, pos, hl);
+      for (int d = 0; d < Dim; ++d) load_transposed(r_S[d], pos, S[d]);
+      if (sdot) load_transposed(r_sd, pos, sd);
+      else
+        for (auto& x : sd) x = TG(0.0);
+      TG out[N][G];
+      const int n_here = std::min(G, ni - m * G);
+      if (m == 0)
+        for (std::size_t v = 0; v < N; ++v) out[v][Fwd ? 0 : G - 1] = dqn[v];
+      for (int r = m == 0 ? 1 : 0; r < n_here; ++r) {
+        const int x = Fwd ? r : G - 1 - r;
+        state<TG, Dim> u;
+        vec<TG, Dim> Sx;
+        for (std::size_t v = 0; v < N; ++v) u[v] = qn[v][x] + dqn[v];
+        for (int d = 0; d < Dim; ++d) Sx[d] = S[d][x];
+        const auto fn = conservative_flux<Dim>(gas, u, Sx, sd[x]);
+        for (std::size_t v = 0; v < N; ++v) {
+          const TG b = c[v][x] + hl[x] * dqn[v];
+          dqn[v] = Fwd ? b + h[x] * fn[v] : b - h[x] * fn[v];
+          out[v][x] = dqn[v];
+        }
+      }
+      for (int r = n_here; r < G; ++r)  // beyond the line's end: not stored
+        for (std::size_t v = 0; v < N; ++v) out[v][Fwd ? r : G - 1 - r] = TG(0.0);
+      // back into the lines' rows: cells pos .. pos + G - 1 of each valid lane, those
+      // inside the line only
+      const bool whole = pos >= 0 && pos + G <= ni;
+      alignas(64) Real spill[N][G][G];
+      for (std::size_t v = 0; v < N; ++v) {
+        Real* to[G];
+        for (int g = 0; g < G; ++g) to[g] = whole && ln.valid[g] ? dq.data(v) + p0[g] + pos : spill[v][g];
+        store_transposed(to, out[v]);
+      }
+      if (!whole) {
+        const int lo = int(std::max<std::ptrdiff_t>(pos, 0)), hi = int(std::min<std::ptrdiff_t>(pos + G, ni));
+        for (int g = 0; g < G; ++g)
+          if (ln.valid[g])
+            for (std::size_t v = 0; v < N; ++v)
+              for (int i = lo; i < hi; ++i) dq(v, p0[g] + i) = spill[v][g][i - pos];
       }
     }
   };
   // Threads inside the block, pipelined (one parallel region, no barrier per plane):
   // thread t of n owns the lines j0 <= j < j1 of every plane k (even_part of j) and
-  // sweeps them in the serial order. Forward, it starts its part of plane k once thread
-  // t - 1 has finished its part of plane k (line (j0 - 1, k) is read); its lines of
-  // plane k - 1 and of lower j are its own, done before. Backward, mirrored: planes
-  // from nk - 1 down, after thread t + 1's part of the same plane; the last thread
-  // starts it only after its forward sweep, i.e. after every thread's (each waited for
-  // the one before), so no forward line reads a dq the backward sweep changed. Each
-  // line computes exactly what the serial sweep does from the same neighbour values:
-  // the same bits on any thread count. Progress (steps done: planes forward, then nk +
-  // planes backward) is published with release and awaited with acquire
-  // (pipeline_flags, one cache line per thread). The serial sweep is the same code as a
-  // team of one (t = 0 of n = 1: all of j, no waits), not a second loop nest.
+  // sweeps them in group steps. Forward, its first line of plane k, (j0, k), reads
+  // thread t - 1's (j0 - 1, k): before a step whose lanes start plane k it waits until
+  // thread t - 1 has finished plane k; its lines of plane k - 1 and of lower j are its
+  // own, done before (earlier steps). Backward, mirrored: planes from nk - 1 down, after
+  // thread t + 1's part of the same plane; the last thread starts it only after its
+  // forward sweep, i.e. after every thread's (each waited for the one before), so no
+  // forward line reads a dq the backward sweep changed. Each line computes exactly what
+  // the serial sweep does from the same neighbour values: the same bits on any thread
+  // count. Progress (planes done: forward, then nk + planes backward) is published with
+  // release after the step that ends a plane and awaited with acquire (pipeline_flags,
+  // one cache line per thread). The serial sweep is the same code as a team of one (t =
+  // 0 of n = 1: all of j, no waits), not a second loop nest.
   const int team = Dim == 3 && nj > 1 && worth_threads(B.n_interior()) ? std::min(max_threads(), nj) : 1;
   pipeline_flags done(team);
   parallel_team(team, [&](int t, int n) {
     const auto [j0, j1] = even_part(nj, n, t);
     try {
-      for (int k = 0; k < nk; ++k) {
-        if (t > 0) done.wait(t - 1, k + 1);
-        for (int j = j0; j < j1; ++j) line(j, k, true, j0, j1);
-        done.publish(t, k + 1);
-      }
-      for (int k = nk - 1; k >= 0; --k) {
-        if (t < n - 1) done.wait(t + 1, 2 * nk - k);
-        for (int j = j1 - 1; j >= j0; --j) line(j, k, false, j0, j1);
-        done.publish(t, 2 * nk - k);
-      }
+      // (team <= nj: every thread has lines)
+      for (int k0 = 0; k0 < nk; k0 += G)
+        for (int s = j0; s < j1 + G - 1; ++s) {
+          // lane s - j0 starts plane k0 + s - j0 at line j0; lane s - j1 + 1 ends its plane
+          if (t > 0) done.wait(t - 1, std::min(k0 + std::min(s - j0, G - 1) + 1, nk));
+          group(std::true_type{}, s, k0, j0, j1);
+          if (s >= j1 - 1) done.publish(t, std::min(k0 + s - (j1 - 1) + 1, nk));
+        }
+      for (int k0 = nk - 1; k0 >= 0; k0 -= G)
+        for (int s = j1 - 1; s > j0 - G; --s) {
+          if (t < n - 1) done.wait(t + 1, nk + std::min(nk - k0 + std::min(j1 - 1 - s, G - 1), nk));
+          group(std::false_type{}, s, k0, j0, j1);
+          if (s <= j0) done.publish(t, nk + std::min(nk - k0 + (j0 - s), nk));
+        }
     } catch (...) {
       done.fail(t);  // the others must not wait for it
       throw;
